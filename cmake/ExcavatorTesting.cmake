@@ -1,0 +1,9 @@
+# excavator_add_gtest(NAME SOURCES src... [LIBS lib...] [LABELS label...])
+# One line registers a GoogleTest binary with ctest (PX4-style helper).
+function(excavator_add_gtest name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  excavator_target_defaults(${name})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+endfunction()

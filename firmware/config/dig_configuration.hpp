@@ -1,0 +1,74 @@
+#pragma once
+/// Everything one digging run is configured by, as plain data. The values come from
+/// config/default.toml (embedded in each program) overlaid with the user's `--config` file;
+/// this header holds no default of its own, so the TOML file stays the single source.
+#include <cstdint>
+
+#include "firmware/control/desired_trajectory.hpp"
+#include "firmware/control/digging_controller.hpp"
+#include "firmware/control/gain_design.hpp"
+#include "firmware/model/excavator_parameters.hpp"
+#include "firmware/model/soil_reaction.hpp"
+
+namespace excavator::config {
+
+struct TimingConfig {
+  double sample_period_s = 0.0;
+  double subinterval_s = 0.0;
+  /// The sample period in whole subintervals (validated to be an integer ≥ 1).
+  int subintervals_per_sample() const;
+};
+
+struct SoilConfig {
+  double surface_z_m = 0.0;
+  double force_angle_rad = 0.0;
+  double bilayer_interface_depth_m = 0.0;
+  model::SoilLayer silty_clay;
+  model::SoilLayer lower_layer;
+};
+
+enum class ExpectedSoil { silty_clay, none };
+
+struct ControllerConfig {
+  control::TransientSpec transient;
+  model::JointVector force_gain_kf = model::JointVector::Zero();
+  bool reduced_model = false;
+  ExpectedSoil expected_soil = ExpectedSoil::silty_clay;
+};
+
+enum class ActuatorKind { ideal, first_order };
+
+struct PlantConfig {
+  model::ExcavatorParameters model;  ///< the "true" machine
+  ActuatorKind actuator = ActuatorKind::ideal;
+  double actuator_time_constant_s = 0.0;
+  double encoder_resolution_rev = 0.0;
+  double force_sensor_noise_N = 0.0;
+  std::uint32_t noise_seed = 0;
+};
+
+struct DigConfiguration {
+  TimingConfig timing;
+  model::ExcavatorParameters nominal;  ///< the controller's model
+  PlantConfig plant;
+  SoilConfig soil;
+  control::DiggingPathSpec trajectory;
+  ControllerConfig controller;
+};
+
+/// The experiments of the paper.
+enum class Scenario { homogeneous, bilayered, free };
+
+const char* to_string(Scenario scenario);
+/// Parses "homogeneous", "bilayered" or "free"; false for anything else.
+bool parse_scenario(const char* text, Scenario& out);
+
+/// The soil the plant digs in for a scenario.
+model::SoilProfile plant_soil(const SoilConfig& soil, Scenario scenario);
+/// The soil the controller expects along its plan (the bilayer's lower layer is a surprise).
+model::SoilProfile expected_soil(const DigConfiguration& config, Scenario scenario);
+
+/// The controller's gains from the transient specification and Kf; false if the spec is invalid.
+bool controller_settings(const ControllerConfig& config, control::ControllerSettings& out);
+
+}  // namespace excavator::config

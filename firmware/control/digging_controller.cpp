@@ -1,0 +1,74 @@
+#include "firmware/control/digging_controller.hpp"
+
+#include <cmath>
+
+#include "firmware/model/kinematics.hpp"
+
+namespace excavator::control {
+
+const char* to_string(ControlStatus status) {
+  switch (status) {
+    case ControlStatus::ok: return "ok";
+    case ControlStatus::actuator_singular: return "actuator singular (Γ not invertible)";
+  }
+  return "unknown";
+}
+
+namespace {
+
+bool invertible(const model::CylinderState& c) {
+  return c.assembled && (c.moment_arm_m.array().abs() >= kMinimumMomentArm_m).all();
+}
+
+}  // namespace
+
+DiggingController::DiggingController(const model::ExcavatorParameters& nominal, const ControllerSettings& settings)
+    : nominal_(nominal), settings_(settings), limits_(model::cylinder_force_limits(nominal.hydraulics)) {}
+
+ControlOutput DiggingController::step(const TrajectorySample& desired, const JointMeasurement& measured) const {
+  ControlOutput out;
+  const double payload_kg = desired.expected_payload_kg;
+  const model::CylinderState cyl_d = model::cylinder_state(nominal_.hydraulics, desired.theta_rad);
+  const model::CylinderState cyl = model::cylinder_state(nominal_.hydraulics, measured.theta_rad);
+  if (!invertible(cyl_d) || !invertible(cyl)) {
+    out.status = ControlStatus::actuator_singular;
+    return out;  // zero force command: the caller's safe reaction decides what to hold
+  }
+
+  // Primary controller, Eq. (7).
+  const model::RigidBodyTerms plan = model::rigid_body_terms(nominal_, desired.theta_rad, desired.theta_dot_rad_s,
+                                                             payload_kg, settings_.coriolis);
+  const model::TipJacobian jacobian_d = model::tip_jacobian(nominal_, desired.theta_rad);
+  const JointVector load_d = -(jacobian_d.transpose() * desired.expected_force_on_tip_N);
+  JointVector tau_ff = plan.gravity_G_Nm + model::friction_torque_Nm(nominal_, desired.theta_dot_rad_s) + load_d;
+  tau_ff.noalias() += plan.inertia_D * desired.theta_ddot_rad_s2;
+  tau_ff.noalias() += plan.coriolis_C * desired.theta_dot_rad_s;
+  const model::CylinderForces u_primary = tau_ff.cwiseQuotient(cyl_d.moment_arm_m);
+
+  // Secondary PD position–force controller, Eq. (10).
+  const double bucket_angle = model::bucket_angle_rad(measured.theta_rad);
+  const PlaneVector force = model::sensor_to_tip_force(measured.bucket_force, bucket_angle,
+                                                       nominal_.bucket_attack_offset_rad);
+  const model::TipJacobian jacobian = model::tip_jacobian(nominal_, measured.theta_rad);
+  const JointVector load = -(jacobian.transpose() * force);
+  const JointVector e = measured.theta_rad - desired.theta_rad;
+  const JointVector e_dot = measured.theta_dot_rad_s - desired.theta_dot_rad_s;
+  const JointVector pd_accel = -settings_.gains.kp_1_s2.cwiseProduct(e) - settings_.gains.kv_1_s.cwiseProduct(e_dot);
+  const model::RigidBodyTerms here =
+      model::rigid_body_terms(nominal_, measured.theta_rad, measured.theta_dot_rad_s, payload_kg,
+                              model::CoriolisModel::neglected);  // only D(θ) is needed here
+  JointVector tau_secondary = -settings_.gains.kf.cwiseProduct(load - load_d);
+  tau_secondary.noalias() += here.inertia_D * pd_accel;
+  const model::CylinderForces u_secondary = tau_secondary.cwiseQuotient(cyl.moment_arm_m);
+
+  // Total input, Eq. (11), within what the cylinders can push or pull.
+  out.command_N = u_primary + u_secondary;
+  out.saturated_cylinders = model::saturate_cylinder_forces(limits_, out.command_N);
+  out.feedforward_torque_Nm = tau_ff;
+  out.commanded_torque_Nm = cyl.moment_arm_m.cwiseProduct(out.command_N);
+  out.expected_force_on_tip_N = desired.expected_force_on_tip_N;
+  out.measured_force_on_tip_N = force;
+  return out;
+}
+
+}  // namespace excavator::control

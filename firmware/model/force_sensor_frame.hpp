@@ -1,0 +1,24 @@
+#pragma once
+/// The bucket force sensor reports the soil force in a frame fixed to the bucket: its
+/// resistance axis points opposite the bucket's cutting direction, the direction at angle
+/// θ234 − axis_offset_rad (the bucket line turned back by the mounting offset). On the planned stroke the bucket angle is the
+/// path tangent plus the attack offset, so with axis_offset_rad = attack offset the sensor's
+/// (F_t, F_n) are exactly Eq. (3)'s components. The controller turns them back into a base-frame
+/// force with its measured θ234. O(1), no allocation.
+#include "firmware/model/soil_reaction.hpp"
+
+namespace excavator::model {
+
+struct SensorForce {
+  double tangential_N = 0.0;
+  double normal_N = 0.0;
+};
+
+/// Unit vector of the bucket's cutting direction at bucket angle θ234.
+PlaneVector bucket_cutting_direction(double bucket_angle_rad, double axis_offset_rad);
+
+SensorForce tip_force_to_sensor(const PlaneVector& force_on_tip_N, double bucket_angle_rad, double axis_offset_rad);
+
+PlaneVector sensor_to_tip_force(const SensorForce& sensor, double bucket_angle_rad, double axis_offset_rad);
+
+}  // namespace excavator::model

@@ -1,0 +1,127 @@
+#include "plant_sim/excavator_plant.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "firmware/model/dynamics.hpp"
+#include "firmware/model/kinematics.hpp"
+
+namespace excavator::plant {
+
+ExcavatorPlant::ExcavatorPlant(const config::PlantConfig& config, const model::SoilProfile& soil,
+                               double subinterval_s, const JointVector& initial_theta_rad)
+    : config_(config),
+      soil_(soil),
+      bucket_{config.model.bucket_width_m, config.model.bucket_volume_m3},
+      limits_(model::cylinder_force_limits(config.model.hydraulics)),
+      subinterval_s_(subinterval_s),
+      noise_rng_(config.noise_seed),
+      noise_(0.0, 1.0) {
+  state_.theta_rad = initial_theta_rad;
+  model::advance_cut(soil_, bucket_, cut_, tip_m());
+  update_soil_reaction();
+}
+
+void ExcavatorPlant::set_command(const CylinderForces& command_N) { command_N_ = command_N; }
+
+PlaneVector ExcavatorPlant::tip_m() const { return model::tip_position_m(config_.model, state_.theta_rad); }
+
+CylinderForces ExcavatorPlant::force_acting(const PlantState& s) const {
+  CylinderForces f = config_.actuator == config::ActuatorKind::ideal ? command_N_ : s.actuator_force_N;
+  model::saturate_cylinder_forces(limits_, f);
+  return f;
+}
+
+CylinderForces ExcavatorPlant::applied_force_N() const { return force_acting(state_); }
+
+JointVector ExcavatorPlant::applied_torque_Nm() const {
+  return model::cylinder_state(config_.model.hydraulics, state_.theta_rad).moment_arm_m.cwiseProduct(applied_force_N());
+}
+
+ExcavatorPlant::Derivative ExcavatorPlant::derivative(const PlantState& s) const {
+  const model::ExcavatorParameters& p = config_.model;
+  const model::CylinderState cylinders = model::cylinder_state(p.hydraulics, s.theta_rad);
+  JointVector torque = cylinders.moment_arm_m.cwiseProduct(force_acting(s));
+  torque.noalias() += model::tip_jacobian(p, s.theta_rad).transpose() * reaction_.force_on_tip_N;
+  Derivative d;
+  d.theta_dot_rad_s = s.theta_dot_rad_s;
+  d.theta_ddot_rad_s2 = model::forward_dynamics_rad_s2(p, s.theta_rad, s.theta_dot_rad_s, torque, cut_.mass_kg);
+  if (config_.actuator == config::ActuatorKind::first_order) {
+    CylinderForces target = command_N_;
+    model::saturate_cylinder_forces(limits_, target);
+    d.force_rate_N_s = (target - s.actuator_force_N) / config_.actuator_time_constant_s;
+  } else {
+    d.force_rate_N_s.setZero();
+  }
+  return d;
+}
+
+void ExcavatorPlant::update_soil_reaction() {
+  const PlaneVector direction = model::bucket_cutting_direction(model::bucket_angle_rad(state_.theta_rad),
+                                                                config_.model.bucket_attack_offset_rad);
+  reaction_ = model::soil_reaction(soil_, bucket_, config_.model.gravity_m_s2, cut_, tip_m(), direction);
+}
+
+void ExcavatorPlant::step() {
+  ++steps_;
+  if (locked_) {
+    // Load-holding valves closed: the cylinders are rigid, the joints cannot move.
+    update_soil_reaction();
+    return;
+  }
+  const double h = subinterval_s_;
+  auto advanced = [](const PlantState& s, const Derivative& d, double dt) {
+    PlantState out;
+    out.theta_rad = s.theta_rad + dt * d.theta_dot_rad_s;
+    out.theta_dot_rad_s = s.theta_dot_rad_s + dt * d.theta_ddot_rad_s2;
+    out.actuator_force_N = s.actuator_force_N + dt * d.force_rate_N_s;
+    return out;
+  };
+  const Derivative k1 = derivative(state_);
+  const Derivative k2 = derivative(advanced(state_, k1, 0.5 * h));
+  const Derivative k3 = derivative(advanced(state_, k2, 0.5 * h));
+  const Derivative k4 = derivative(advanced(state_, k3, h));
+  const double w = h / 6.0;
+  state_.theta_rad += w * (k1.theta_dot_rad_s + 2.0 * k2.theta_dot_rad_s + 2.0 * k3.theta_dot_rad_s + k4.theta_dot_rad_s);
+  state_.theta_dot_rad_s +=
+      w * (k1.theta_ddot_rad_s2 + 2.0 * k2.theta_ddot_rad_s2 + 2.0 * k3.theta_ddot_rad_s2 + k4.theta_ddot_rad_s2);
+  state_.actuator_force_N +=
+      w * (k1.force_rate_N_s + 2.0 * k2.force_rate_N_s + 2.0 * k3.force_rate_N_s + k4.force_rate_N_s);
+
+  // End stops: a joint that reaches its limit stays on it and loses the velocity into it.
+  const model::JointLimits& limits = config_.model.joint_limits;
+  bool on_stop = false;
+  for (int i = 0; i < model::kJoints; ++i) {
+    if (state_.theta_rad(i) < limits.lower_rad(i)) {
+      state_.theta_rad(i) = limits.lower_rad(i);
+      state_.theta_dot_rad_s(i) = std::max(state_.theta_dot_rad_s(i), 0.0);
+      on_stop = true;
+    } else if (state_.theta_rad(i) > limits.upper_rad(i)) {
+      state_.theta_rad(i) = limits.upper_rad(i);
+      state_.theta_dot_rad_s(i) = std::min(state_.theta_dot_rad_s(i), 0.0);
+      on_stop = true;
+    }
+  }
+  if (on_stop) ++end_stop_hits_;
+
+  model::advance_cut(soil_, bucket_, cut_, tip_m());
+  update_soil_reaction();
+}
+
+PlantSensors ExcavatorPlant::sensors() {
+  PlantSensors s;
+  const double step_rad = 2.0 * std::numbers::pi * config_.encoder_resolution_rev;
+  for (int i = 0; i < model::kJoints; ++i) {
+    s.theta_rad(i) = step_rad > 0.0 ? std::round(state_.theta_rad(i) / step_rad) * step_rad : state_.theta_rad(i);
+  }
+  model::SensorForce f = model::tip_force_to_sensor(reaction_.force_on_tip_N, model::bucket_angle_rad(state_.theta_rad),
+                                                    config_.model.bucket_attack_offset_rad);
+  if (config_.force_sensor_noise_N > 0.0) {
+    f.tangential_N += config_.force_sensor_noise_N * noise_(noise_rng_);
+    f.normal_N += config_.force_sensor_noise_N * noise_(noise_rng_);
+  }
+  s.bucket_force = f;
+  return s;
+}
+
+}  // namespace excavator::plant

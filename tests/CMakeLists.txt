@@ -1,0 +1,10 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_subdirectory(model)
+add_subdirectory(control)
+add_subdirectory(scenarios)
+add_subdirectory(tools)
+if(EXCAVATOR_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,354 @@
+#include "tools/common/config_file.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <set>
+#include <sstream>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "firmware/control/digging_controller.hpp"
+#include "firmware/model/hydraulic_cylinders.hpp"
+
+namespace excavator::tools {
+namespace {
+
+std::string describe(const toml::node& node) {
+  std::ostringstream s;
+  if (node.is_table()) return "a table";
+  if (node.is_array()) return "an array";
+  node.visit([&s](const auto& v) { s << v; });
+  return s.str();
+}
+
+// Looks keys up in a chain of tables (user overrides first, then defaults) and records which
+// keys of the user's file were understood, so the rest can be reported as unknown.
+class Binder {
+ public:
+  Binder(const toml::table& user, const toml::table& defaults, std::string source)
+      : user_(user), defaults_(defaults), source_(std::move(source)) {}
+
+  // `paths` are tried in order in the user's table, then in the defaults.
+  const toml::node& find(std::initializer_list<std::string_view> paths) {
+    for (std::string_view p : paths) {
+      known_.insert(std::string(p));
+      if (const toml::node* n = user_.at_path(p).node()) {
+        current_source_ = source_;
+        current_key_ = std::string(p);
+        return *n;
+      }
+    }
+    for (std::string_view p : paths) {
+      if (const toml::node* n = defaults_.at_path(p).node()) {
+        current_source_ = "built-in defaults";
+        current_key_ = std::string(p);
+        return *n;
+      }
+    }
+    fail(std::string(*paths.begin()), "is missing (and has no default)");
+  }
+
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw ConfigError(key, current_source_ + ": key '" + key + "' " + what);
+  }
+
+  double number(std::initializer_list<std::string_view> paths, double min, double max, bool min_open = false) {
+    const toml::node& n = find(paths);
+    std::optional<double> v;
+    if (n.is_floating_point()) v = n.value<double>();
+    if (n.is_integer()) v = static_cast<double>(*n.value<std::int64_t>());
+    if (!v) fail(current_key_, "must be a number (got " + describe(n) + ")");
+    check_range(*v, min, max, min_open);
+    return *v;
+  }
+
+  std::int64_t integer(std::initializer_list<std::string_view> paths, std::int64_t min, std::int64_t max) {
+    const toml::node& n = find(paths);
+    if (!n.is_integer()) fail(current_key_, "must be an integer (got " + describe(n) + ")");
+    const std::int64_t v = *n.value<std::int64_t>();
+    if (v < min || v > max) {
+      fail(current_key_, "must lie in [" + std::to_string(min) + ", " + std::to_string(max) + "] (got " +
+                             std::to_string(v) + ")");
+    }
+    return v;
+  }
+
+  bool boolean(std::initializer_list<std::string_view> paths) {
+    const toml::node& n = find(paths);
+    if (!n.is_boolean()) fail(current_key_, "must be true or false (got " + describe(n) + ")");
+    return *n.value<bool>();
+  }
+
+  std::string choice(std::initializer_list<std::string_view> paths, const std::vector<std::string>& allowed) {
+    const toml::node& n = find(paths);
+    std::string list;
+    for (const std::string& a : allowed) list += (list.empty() ? "\"" : ", \"") + a + "\"";
+    if (!n.is_string()) fail(current_key_, "must be one of " + list + " (got " + describe(n) + ")");
+    const std::string v = *n.value<std::string>();
+    for (const std::string& a : allowed) {
+      if (v == a) return v;
+    }
+    fail(current_key_, "must be one of " + list + " (got \"" + v + "\")");
+  }
+
+  template <int N>
+  Eigen::Matrix<double, N, 1> vector(std::initializer_list<std::string_view> paths, double min, double max) {
+    const toml::node& n = find(paths);
+    const toml::array* a = n.as_array();
+    if (a == nullptr || a->size() != static_cast<std::size_t>(N)) {
+      fail(current_key_, "must be an array of " + std::to_string(N) + " numbers (got " + describe(n) + ")");
+    }
+    Eigen::Matrix<double, N, 1> out;
+    for (int i = 0; i < N; ++i) {
+      const toml::node& e = *a->get(static_cast<std::size_t>(i));
+      std::optional<double> v;
+      if (e.is_floating_point()) v = e.value<double>();
+      if (e.is_integer()) v = static_cast<double>(*e.value<std::int64_t>());
+      if (!v) fail(current_key_, "element " + std::to_string(i) + " must be a number (got " + describe(e) + ")");
+      check_range(*v, min, max, false);
+      out(i) = *v;
+    }
+    return out;
+  }
+
+  // Every key of the user's file that no binding asked for: a typo or a key of another version.
+  void reject_unknown_keys() const { walk(user_, ""); }
+
+  const std::string& current_key() const { return current_key_; }
+
+ private:
+  void check_range(double v, double min, double max, bool min_open) const {
+    if (!std::isfinite(v)) fail(current_key_, "must be finite");
+    const bool low = min_open ? !(v > min) : !(v >= min);
+    if (low || !(v <= max)) {
+      std::ostringstream s;
+      s << "must lie in " << (min_open ? "(" : "[") << min << ", " << max << "] (got " << v << ")";
+      fail(current_key_, s.str());
+    }
+  }
+
+  void walk(const toml::table& t, const std::string& prefix) const {
+    for (const auto& [k, node] : t) {
+      const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+      if (const toml::table* sub = node.as_table()) {
+        walk(*sub, key);
+      } else if (known_.count(key) == 0) {
+        throw ConfigError(key, source_ + ": unknown key '" + key + "' (see config/default.toml for every key)");
+      }
+    }
+  }
+
+  const toml::table& user_;
+  const toml::table& defaults_;
+  std::string source_;
+  std::string current_source_;
+  std::string current_key_;
+  std::set<std::string> known_;
+};
+
+constexpr double kHuge = 1e12;
+
+// Binds one ExcavatorParameters from `prefix` ("model" or "plant.model"), falling back to
+// "model" for the plant so that [model] changes both machines.
+model::ExcavatorParameters bind_excavator(Binder& b, const std::string& prefix) {
+  const bool plant = prefix != "model";
+  auto num = [&](const std::string& key, double min, double max, bool open = false) {
+    const std::string own = prefix + "." + key;
+    const std::string shared = "model." + key;
+    return plant ? b.number({own, shared}, min, max, open) : b.number({shared}, min, max, open);
+  };
+  auto integer = [&](const std::string& key, std::int64_t min, std::int64_t max) {
+    const std::string own = prefix + "." + key;
+    const std::string shared = "model." + key;
+    return plant ? b.integer({own, shared}, min, max) : b.integer({shared}, min, max);
+  };
+  auto vec3 = [&](const std::string& key, double min, double max) {
+    const std::string own = prefix + "." + key;
+    const std::string shared = "model." + key;
+    return plant ? b.vector<3>({own, shared}, min, max) : b.vector<3>({shared}, min, max);
+  };
+  auto vec2 = [&](const std::string& key, double min, double max) {
+    const std::string own = prefix + "." + key;
+    const std::string shared = "model." + key;
+    return plant ? b.vector<2>({own, shared}, min, max) : b.vector<2>({shared}, min, max);
+  };
+  auto link = [&](const std::string& name) {
+    model::LinkParameters l;
+    l.length_m = num(name + ".length_m", 0.0, 100.0, true);
+    l.mass_kg = num(name + ".mass_kg", 0.0, kHuge, true);
+    l.com_from_joint_m = num(name + ".com_from_joint_m", 0.0, 100.0);
+    l.inertia_about_com_kg_m2 = num(name + ".inertia_about_com_kg_m2", 0.0, kHuge, true);
+    return l;
+  };
+  auto sizing = [&](const std::string& name) {
+    model::CylinderSizing s;
+    s.count = static_cast<int>(integer("hydraulics." + name + ".count", 1, 8));
+    s.bore_m = num("hydraulics." + name + ".bore_m", 0.0, 2.0, true);
+    s.rod_m = num("hydraulics." + name + ".rod_m", 0.0, 2.0, true);
+    if (!(s.rod_m < s.bore_m)) {
+      b.fail(prefix + ".hydraulics." + name + ".rod_m", "must be smaller than the bore");
+    }
+    return s;
+  };
+  auto lever = [&](const std::string& name) {
+    model::LeverCylinderGeometry g;
+    g.base_pin_radius_m = num("hydraulics." + name + ".base_pin_radius_m", 0.0, 100.0, true);
+    g.rod_pin_radius_m = num("hydraulics." + name + ".rod_pin_radius_m", 0.0, 100.0, true);
+    g.pin_angle_offset_rad = num("hydraulics." + name + ".pin_angle_offset_rad", -10.0, 10.0);
+    return g;
+  };
+
+  model::ExcavatorParameters p;
+  p.swing_offset_a1_m = num("swing_offset_a1_m", -100.0, 100.0);
+  p.gravity_m_s2 = num("gravity_m_s2", 0.0, 100.0);
+  p.bucket_width_m = num("bucket_width_m", 0.0, 100.0, true);
+  p.bucket_volume_m3 = num("bucket_volume_m3", 0.0, 1000.0, true);
+  p.bucket_attack_offset_rad = num("bucket_attack_offset_rad", -3.2, 3.2);
+  p.viscous_friction_Nms_rad = vec3("viscous_friction_Nms_rad", 0.0, kHuge);
+  p.boom = link("boom");
+  p.arm = link("arm");
+  p.bucket = link("bucket");
+  const char* joints[] = {"theta2_rad", "theta3_rad", "theta4_rad"};
+  for (int i = 0; i < model::kJoints; ++i) {
+    const Eigen::Vector2d range = vec2(std::string("joint_limits.") + joints[i], -3.2, 3.2);
+    if (!(range(0) < range(1))) b.fail(b.current_key(), "must be [lower, upper] with lower < upper");
+    p.joint_limits.lower_rad(i) = range(0);
+    p.joint_limits.upper_rad(i) = range(1);
+  }
+  model::HydraulicParameters& h = p.hydraulics;
+  h.system_pressure_Pa = num("hydraulics.system_pressure_Pa", 0.0, 1e9, true);
+  h.boom = sizing("boom");
+  h.arm = sizing("arm");
+  h.bucket = sizing("bucket");
+  h.boom_geometry = lever("boom");
+  h.arm_geometry = lever("arm");
+  model::BucketLinkageGeometry& k = h.bucket_linkage;
+  k.bucket_pin_radius_m = num("hydraulics.bucket.bucket_pin_radius_m", 0.0, 10.0, true);
+  k.bucket_pin_angle_rad = num("hydraulics.bucket.bucket_pin_angle_rad", -10.0, 10.0);
+  k.rocker_pivot_m = vec2("hydraulics.bucket.rocker_pivot_m", -10.0, 10.0);
+  k.rocker_length_m = num("hydraulics.bucket.rocker_length_m", 0.0, 10.0, true);
+  k.coupler_length_m = num("hydraulics.bucket.coupler_length_m", 0.0, 10.0, true);
+  k.cylinder_base_m = vec2("hydraulics.bucket.cylinder_base_m", -100.0, 100.0);
+  const std::int64_t branch = integer("hydraulics.bucket.assembly_branch", -1, 1);
+  if (branch == 0) b.fail(b.current_key(), "must be +1 or -1");
+  k.assembly_branch = static_cast<double>(branch);
+  return p;
+}
+
+// The controller divides by Γ: every cylinder must have a moment arm over its joint's whole
+// range, or some reachable pose could not be commanded.
+void check_actuation_over_limits(Binder& b, const model::ExcavatorParameters& p, const std::string& prefix) {
+  constexpr int kSteps = 400;
+  const char* names[] = {"boom", "arm", "bucket"};
+  for (int i = 0; i < model::kJoints; ++i) {
+    model::JointVector theta = 0.5 * (p.joint_limits.lower_rad + p.joint_limits.upper_rad);
+    double sign = 0.0;
+    for (int s = 0; s <= kSteps; ++s) {
+      theta(i) = p.joint_limits.lower_rad(i) +
+                 (p.joint_limits.upper_rad(i) - p.joint_limits.lower_rad(i)) * s / static_cast<double>(kSteps);
+      const model::CylinderState c = model::cylinder_state(p.hydraulics, theta);
+      const double arm = c.moment_arm_m(i);
+      std::ostringstream where;
+      where << "(at joint angle " << theta(i) << " rad)";
+      if (!c.assembled) b.fail(prefix + ".hydraulics." + names[i], "geometry does not assemble " + where.str());
+      if (std::abs(arm) < control::kMinimumMomentArm_m || (sign != 0.0 && arm * sign < 0.0)) {
+        b.fail(prefix + ".hydraulics." + names[i],
+               "geometry gives no moment arm (dL/dθ crosses zero) within the joint limits " + where.str());
+      }
+      sign = arm > 0.0 ? 1.0 : -1.0;
+    }
+  }
+}
+
+model::SoilLayer bind_layer(Binder& b, const std::string& name) {
+  model::SoilLayer l;
+  l.cutting_resistance_N_m2 = b.number({"soil." + name + ".cutting_resistance_N_m2"}, 0.0, kHuge);
+  l.friction_coefficient = b.number({"soil." + name + ".friction_coefficient"}, 0.0, 10.0);
+  l.filling_resistance_N_m3 = b.number({"soil." + name + ".filling_resistance_N_m3"}, 0.0, kHuge);
+  l.density_kg_m3 = b.number({"soil." + name + ".density_kg_m3"}, 0.0, 1e5);
+  return l;
+}
+
+toml::table parse_table(std::string_view text, std::string_view source) {
+  try {
+    return toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream s;
+    s << source << ":" << e.source().begin.line << ":" << e.source().begin.column << ": not valid TOML: "
+      << e.description();
+    throw ConfigError("", s.str());
+  }
+}
+
+}  // namespace
+
+config::DigConfiguration load_dig_configuration_from_text(std::string_view user_toml, std::string_view source_name) {
+  const toml::table defaults = parse_table(default_configuration_toml(), "built-in defaults");
+  const toml::table user = parse_table(user_toml, source_name);
+  Binder b(user, defaults, std::string(source_name));
+  config::DigConfiguration c;
+
+  c.timing.sample_period_s = b.number({"timing.sample_period_s"}, 0.0, 10.0, true);
+  c.timing.subinterval_s = b.number({"timing.subinterval_s"}, 0.0, 10.0, true);
+  const double ratio = c.timing.sample_period_s / c.timing.subinterval_s;
+  if (!(ratio >= 1.0) || std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
+    b.fail("timing.sample_period_s", "must be a whole multiple (≥ 1) of timing.subinterval_s");
+  }
+
+  c.nominal = bind_excavator(b, "model");
+  check_actuation_over_limits(b, c.nominal, "model");
+  c.plant.model = bind_excavator(b, "plant.model");
+  check_actuation_over_limits(b, c.plant.model, "plant.model");
+
+  c.soil.surface_z_m = b.number({"soil.surface_z_m"}, -100.0, 100.0);
+  c.soil.force_angle_rad = b.number({"soil.force_angle_rad"}, -1.6, 1.6);
+  c.soil.bilayer_interface_depth_m = b.number({"soil.bilayer_interface_depth_m"}, 0.0, 100.0, true);
+  c.soil.silty_clay = bind_layer(b, "silty_clay");
+  c.soil.lower_layer = bind_layer(b, "lower_layer");
+
+  c.trajectory.start_m = b.vector<2>({"trajectory.start_m"}, -100.0, 100.0);
+  c.trajectory.end_m = b.vector<2>({"trajectory.end_m"}, -100.0, 100.0);
+  c.trajectory.depth_m = b.number({"trajectory.depth_m"}, 0.0, 100.0);
+  c.trajectory.depth_profile_exponent = static_cast<int>(b.integer({"trajectory.depth_profile_exponent"}, 2, 64));
+  if (c.trajectory.depth_profile_exponent % 2 != 0) b.fail(b.current_key(), "must be even");
+  c.trajectory.duration_s = b.number({"trajectory.duration_s"}, 0.0, 1e4, true);
+  const double samples = c.trajectory.duration_s / c.timing.sample_period_s;
+  if (samples > static_cast<double>(control::kMaxTrajectorySamples - 3)) {
+    b.fail("trajectory.duration_s", "needs " + std::to_string(static_cast<long>(samples)) +
+                                        " samples; the firmware holds at most " +
+                                        std::to_string(control::kMaxTrajectorySamples - 3));
+  }
+
+  c.controller.transient.overshoot_fraction = b.number({"controller.overshoot_fraction"}, 0.0, 1.0, true);
+  if (!(c.controller.transient.overshoot_fraction < 1.0)) b.fail(b.current_key(), "must be below 1");
+  c.controller.transient.settling_time_s = b.number({"controller.settling_time_s"}, 0.0, 1e3, true);
+  c.controller.force_gain_kf = b.vector<3>({"controller.force_gain_kf"}, -10.0, 10.0);
+  c.controller.reduced_model = b.boolean({"controller.reduced_model"});
+  c.controller.expected_soil = b.choice({"controller.expected_soil"}, {"silty_clay", "none"}) == "none"
+                                   ? config::ExpectedSoil::none
+                                   : config::ExpectedSoil::silty_clay;
+
+  c.plant.actuator = b.choice({"plant.actuator"}, {"ideal", "first_order"}) == "first_order"
+                         ? config::ActuatorKind::first_order
+                         : config::ActuatorKind::ideal;
+  c.plant.actuator_time_constant_s = b.number({"plant.actuator_time_constant_s"}, 0.0, 10.0, true);
+  c.plant.encoder_resolution_rev = b.number({"plant.encoder_resolution_rev"}, 0.0, 0.1);
+  c.plant.force_sensor_noise_N = b.number({"plant.force_sensor_noise_N"}, 0.0, 1e7);
+  c.plant.noise_seed = static_cast<std::uint32_t>(b.integer({"plant.noise_seed"}, 0, 4294967295LL));
+
+  b.reject_unknown_keys();
+  return c;
+}
+
+config::DigConfiguration load_dig_configuration(const std::optional<std::filesystem::path>& user_file) {
+  if (!user_file) return load_dig_configuration_from_text("", "built-in defaults");
+  std::ifstream in(*user_file, std::ios::binary);
+  if (!in) throw ConfigError("", user_file->string() + ": cannot open the configuration file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return load_dig_configuration_from_text(text.str(), user_file->string());
+}
+
+}  // namespace excavator::tools

@@ -1,0 +1,42 @@
+#include "tools/common/dig_record.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace excavator::tools {
+
+const char* trajectory_csv_header() {
+  return "t,theta2_d,theta3_d,theta4_d,dtheta2_d,dtheta3_d,dtheta4_d,ddtheta2_d,ddtheta3_d,ddtheta4_d,"
+         "theta2,theta3,theta4,dtheta2,dtheta3,dtheta4,x_tip_d,z_tip_d,x_tip,z_tip,ft,fn,fx,fz,fx_d,fz_d,"
+         "tau_ff2,tau_ff3,tau_ff4,tau2,tau3,tau4,f_boom,f_arm,f_bucket,soil_volume,bucket_mass,bucket_mass_d";
+}
+
+void summarise_errors(const std::vector<SampleRecord>& rows, DigSummary& summary) {
+  std::array<double, 3> sum_sq{};
+  summary.max_abs_error_rad = {};
+  summary.max_abs_cylinder_force_N = {};
+  summary.max_tip_error_m = 0.0;
+  for (const SampleRecord& r : rows) {
+    for (int i = 0; i < 3; ++i) {
+      const auto u = static_cast<std::size_t>(i);
+      const double e = r.theta_rad(i) - r.theta_d_rad(i);
+      sum_sq[u] += e * e;
+      summary.max_abs_error_rad[u] = std::max(summary.max_abs_error_rad[u], std::abs(e));
+      summary.max_abs_cylinder_force_N[u] = std::max(summary.max_abs_cylinder_force_N[u], std::abs(r.cylinder_force_N(i)));
+    }
+    summary.max_tip_error_m = std::max(summary.max_tip_error_m, (r.tip_m - r.tip_d_m).norm());
+  }
+  const double n = static_cast<double>(rows.size());
+  for (std::size_t i = 0; i < 3; ++i) summary.error_norm_over_n_rad[i] = rows.empty() ? 0.0 : std::sqrt(sum_sq[i]) / n;
+  summary.samples = rows.size();
+}
+
+bool meets_paper_table(const DigSummary& summary) {
+  if (!summary.paper_error_norm_over_n_rad) return false;
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!(summary.error_norm_over_n_rad[i] <= (*summary.paper_error_norm_over_n_rad)[i])) return false;
+  }
+  return true;
+}
+
+}  // namespace excavator::tools

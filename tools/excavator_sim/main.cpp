@@ -1,0 +1,82 @@
+// excavator-sim: the paper's digging experiment in one process (controller + simulated plant).
+#include <filesystem>
+#include <iostream>
+
+#include "tools/common/command_line.hpp"
+#include "tools/common/config_file.hpp"
+#include "tools/common/dig_report.hpp"
+#include "tools/excavator_sim/simulation.hpp"
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: excavator-sim [--scenario homogeneous|bilayered|free] [--config FILE]
+                     [--reduced-model] [--out DIR] [--check] [--quiet]
+
+Runs one digging stroke of the Andrade-Cetto & Koivo experiment in one process: the firmware's
+computed-torque + PD position-force controller (every 0.01 s sample) against the simulated
+excavator and soil (RK4 every 0.001 s subinterval), and prints ||e_i||2/N beside the paper's.
+
+options:
+  --scenario NAME   homogeneous (default), bilayered (a stiffer layer 0.20 m down), free (no soil)
+  --config FILE     TOML overlaid on the built-in config/default.toml (give only what you change)
+  --reduced-model   controller model without Coriolis/centripetal terms (the paper's C = 0 variant)
+  --out DIR         write DIR/summary.json and DIR/trajectory.csv (DIR is created); plot them
+                    with tools/plot DIR
+  --check           exit 1 unless every joint meets the paper's table
+  --quiet           print nothing but errors
+  --help            this text
+
+exit codes: 0 done; 1 --check and the table is not met; 2 bad option or configuration;
+            3 the configuration cannot be run (e.g. an unreachable path); 4 output not written.
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace excavator;
+  try {
+    const tools::CommandLine cli(argc, argv, {"scenario", "config", "out"}, {"reduced-model", "check", "quiet", "help"});
+    if (cli.flag("help")) {
+      std::cout << kUsage;
+      return 0;
+    }
+    if (!cli.positional().empty()) throw tools::UsageError("unexpected argument '" + cli.positional().front() + "'");
+    config::Scenario scenario = config::Scenario::homogeneous;
+    const std::string scenario_name = cli.value_or("scenario", "homogeneous");
+    if (!config::parse_scenario(scenario_name.c_str(), scenario)) {
+      throw tools::UsageError("--scenario must be homogeneous, bilayered or free (got '" + scenario_name + "')");
+    }
+    std::optional<std::filesystem::path> config_file;
+    if (const auto c = cli.value("config")) config_file = *c;
+    config::DigConfiguration cfg = tools::load_dig_configuration(config_file);
+    if (cli.flag("reduced-model")) cfg.controller.reduced_model = true;
+
+    const tools::SimulationRun run = tools::run_simulation(cfg, scenario);
+    if (const auto out = cli.value("out")) {
+      std::filesystem::create_directories(*out);
+      tools::write_trajectory_csv(*out, run.rows);
+      tools::write_summary_json(*out, run.summary);
+    }
+    if (!cli.flag("quiet")) {
+      tools::print_error_table(std::cout, run.summary);
+      if (run.saturated_commands > 0 || run.end_stop_hits > 0 || run.fault_samples > 0) {
+        std::cout << "  warning: " << run.saturated_commands << " saturated commands, " << run.end_stop_hits
+                  << " end-stop subintervals, " << run.fault_samples << " faulted samples\n";
+      }
+    }
+    if (cli.flag("check") && !tools::meets_paper_table(run.summary)) return 1;
+    return 0;
+  } catch (const tools::UsageError& e) {
+    std::cerr << "excavator-sim: " << e.what() << "\n(see excavator-sim --help)\n";
+    return 2;
+  } catch (const tools::ConfigError& e) {
+    std::cerr << "excavator-sim: configuration error: " << e.what() << '\n';
+    return 2;
+  } catch (const tools::SetupError& e) {
+    std::cerr << "excavator-sim: " << e.what() << '\n';
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "excavator-sim: " << e.what() << '\n';
+    return 4;
+  }
+}

@@ -1,0 +1,88 @@
+#include "tools/excavator_sim/simulation.hpp"
+
+#include <memory>
+#include <string>
+
+#include "firmware/control/dig_task.hpp"
+#include "firmware/model/kinematics.hpp"
+#include "plant_sim/excavator_plant.hpp"
+#include "tools/common/allocation_counter.hpp"
+#include "tools/common/paper_reference.hpp"
+
+namespace excavator::tools {
+
+SimulationRun run_simulation(const config::DigConfiguration& config, config::Scenario scenario) {
+  // Initialisation: everything that allocates happens here, before the loop.
+  auto plan = std::make_unique<control::DesiredTrajectory>();  // large table: heap, not stack
+  const control::TrajectoryBuild build =
+      control::build_desired_trajectory(config.nominal, config.trajectory, config::expected_soil(config, scenario),
+                                        config.timing.sample_period_s, *plan);
+  if (build.status != control::TrajectoryStatus::ok) {
+    throw SetupError(std::string("cannot plan the stroke: ") + control::to_string(build.status) + " at sample " +
+                     std::to_string(build.failed_sample) +
+                     (build.violated_joint >= 0 ? " (joint theta" + std::to_string(build.violated_joint + 2) + ")" : ""));
+  }
+  control::ControllerSettings settings;
+  if (!config::controller_settings(config.controller, settings)) {
+    throw SetupError("invalid controller transient specification");
+  }
+  const control::DiggingController controller(config.nominal, settings);
+  const int per_sample = config.timing.subintervals_per_sample();
+  control::DigTask task(controller, *plan, per_sample, config.timing.subinterval_s);
+  plant::ExcavatorPlant plant(config.plant, config::plant_soil(config.soil, scenario), config.timing.subinterval_s,
+                              plan->at(0).theta_rad);
+
+  SimulationRun run;
+  const std::size_t n = plan->samples();
+  run.rows.reserve(n);
+  const std::uint64_t ticks = static_cast<std::uint64_t>(n) * static_cast<std::uint64_t>(per_sample);
+
+  const std::uint64_t allocations_before = heap_allocations();
+  control::ControlOutput out;
+  for (std::uint64_t tick = 0; tick < ticks; ++tick) {
+    const plant::PlantSensors sensed = plant.sensors();
+    const control::SensorReading reading{sensed.theta_rad, sensed.bucket_force};
+    if (task.on_subinterval(tick, reading, out)) {
+      plant.set_command(out.command_N);
+      if (out.saturated_cylinders > 0) ++run.saturated_commands;
+      if (out.status != control::ControlStatus::ok) ++run.fault_samples;
+      const control::TrajectorySample& d = plan->at(static_cast<std::size_t>(task.last_sample()));
+      SampleRecord r;
+      r.t_s = d.time_s;
+      r.theta_d_rad = d.theta_rad;
+      r.dtheta_d_rad_s = d.theta_dot_rad_s;
+      r.ddtheta_d_rad_s2 = d.theta_ddot_rad_s2;
+      r.theta_rad = plant.state().theta_rad;
+      r.dtheta_rad_s = plant.state().theta_dot_rad_s;
+      r.tip_d_m = d.tip_m;
+      r.tip_m = plant.tip_m();
+      r.ft_N = plant.soil_reaction().tangential_N;
+      r.fn_N = plant.soil_reaction().normal_N;
+      r.force_N = plant.soil_reaction().force_on_tip_N;
+      r.force_d_N = out.expected_force_on_tip_N;
+      r.tau_ff_Nm = out.feedforward_torque_Nm;
+      r.tau_Nm = plant.applied_torque_Nm();
+      r.cylinder_force_N = plant.applied_force_N();
+      r.soil_volume_m3 = plant.cut().volume_m3;
+      r.bucket_mass_kg = plant.bucket_mass_kg();
+      r.bucket_mass_d_kg = config.nominal.bucket.mass_kg + d.expected_payload_kg;
+      run.rows.push_back(r);  // within the reserved capacity: no allocation
+    }
+    plant.step();
+  }
+  const std::uint64_t allocations_after = heap_allocations();
+
+  run.end_stop_hits = plant.end_stop_hits();
+  DigSummary& s = run.summary;
+  s.scenario = config::to_string(scenario);
+  s.sample_period_s = config.timing.sample_period_s;
+  s.subinterval_s = config.timing.subinterval_s;
+  s.reduced_model = config.controller.reduced_model;
+  s.paper_error_norm_over_n_rad = paper_error_norm_over_n_rad(scenario);
+  summarise_errors(run.rows, s);
+  s.soil_volume_m3 = plant.cut().volume_m3;
+  s.heap_allocations_in_loop = allocations_after - allocations_before;
+  return run;
+}
+
+}  // namespace excavator::tools
