@@ -25,9 +25,7 @@ include(cmake/ExcavatorTesting.cmake)
 
 add_subdirectory(firmware)
 add_subdirectory(plant_sim)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/hal/CMakeLists.txt)
-  add_subdirectory(hal)
-endif()
+add_subdirectory(hal)
 add_subdirectory(tools)
 
 if(EXCAVATOR_BUILD_TESTS)

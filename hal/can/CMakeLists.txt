@@ -1,0 +1,1 @@
+# hal/can: CAN bus backends (filled in by the bus work)
