@@ -12,6 +12,10 @@ add_library(excavator_firmware STATIC
   control/digging_controller.cpp
   control/dig_task.cpp
   config/dig_configuration.cpp
+  app/controller_state.cpp
+  app/latency_histogram.cpp
+  app/dig_controller_app.cpp
+  app/control_loop.cpp
 )
 target_include_directories(excavator_firmware PUBLIC ${PROJECT_SOURCE_DIR})
 # Eigen must never allocate behind the firmware's back; fixed-size types only, and no

@@ -22,7 +22,7 @@ target_include_directories(excavator_allocation_counter PUBLIC ${PROJECT_SOURCE_
 excavator_target_defaults(excavator_allocation_counter)
 
 add_library(excavator_simulation STATIC excavator_sim/simulation.cpp)
-target_link_libraries(excavator_simulation PUBLIC excavator_plant excavator_tool_support excavator_allocation_counter)
+target_link_libraries(excavator_simulation PUBLIC excavator_plant excavator_tool_support excavator_allocation_counter excavator_hal_link)
 excavator_target_defaults(excavator_simulation)
 
 add_executable(excavator-sim excavator_sim/main.cpp)
@@ -32,3 +32,21 @@ excavator_target_defaults(excavator-sim)
 add_executable(excavator-gains excavator_gains/main.cpp)
 target_link_libraries(excavator-gains PRIVATE excavator_firmware excavator_tool_support)
 excavator_target_defaults(excavator-gains)
+
+# The bus programs (controller firmware and plant simulator as processes) and their report.
+add_library(excavator_hil_support STATIC hil/hil_support.cpp)
+target_link_libraries(excavator_hil_support PUBLIC excavator_hal_link excavator_tool_support)
+excavator_target_defaults(excavator_hil_support)
+
+add_executable(excavator-controller ${PROJECT_SOURCE_DIR}/firmware/linux/excavator_controller.cpp)
+target_link_libraries(excavator-controller PRIVATE excavator_hil_support excavator_hal_os excavator_config_file
+                      excavator_allocation_counter)
+excavator_target_defaults(excavator-controller)
+
+add_executable(excavator-plant ${PROJECT_SOURCE_DIR}/plant_sim/excavator_plant_main.cpp)
+target_link_libraries(excavator-plant PRIVATE excavator_hil_support excavator_hal_os excavator_config_file)
+excavator_target_defaults(excavator-plant)
+
+add_executable(excavator-hil-report hil/excavator_hil_report.cpp)
+target_link_libraries(excavator-hil-report PRIVATE excavator_hil_support excavator_config_file)
+excavator_target_defaults(excavator-hil-report)

@@ -15,8 +15,31 @@ namespace excavator::config {
 struct TimingConfig {
   double sample_period_s = 0.0;
   double subinterval_s = 0.0;
+  /// Whole samples the start pose is held under control before the plan starts.
+  int hold_before_dig_samples = 0;
+  /// Whole samples the end pose is held after the plan, before the controller reports done.
+  int hold_after_dig_samples = 0;
   /// The sample period in whole subintervals (validated to be an integer ≥ 1).
   int subintervals_per_sample() const;
+};
+
+/// How the controller and the plant processes guard each other on the bus (docs/RUNTIME.md).
+struct RuntimeConfig {
+  /// Controller watchdog: this many consecutive subintervals without a complete set of
+  /// accepted sensor frames is a sensor_timeout fault (→ safe hold).
+  int sensor_timeout_subintervals = 0;
+  /// Plant: this many of its subintervals without an accepted command lock the cylinders.
+  int command_timeout_subintervals = 0;
+  /// Lockstep: how long the controller waits for the sensor frames answering a SYNC before it
+  /// counts that subinterval as missing (a dead plant is then detected in
+  /// sensor_timeout_subintervals × this).
+  double lockstep_reply_timeout_s = 0.0;
+  /// Lockstep plant: wall time without a SYNC or command after which it locks.
+  double lockstep_command_timeout_s = 0.0;
+  /// Period of the status (heartbeat) frames of both processes.
+  double status_period_s = 0.0;
+  /// How long the controller waits for the plant at start-up before giving up.
+  double plant_wait_timeout_s = 0.0;
 };
 
 struct SoilConfig {
@@ -49,6 +72,7 @@ struct PlantConfig {
 
 struct DigConfiguration {
   TimingConfig timing;
+  RuntimeConfig runtime;
   model::ExcavatorParameters nominal;  ///< the controller's model
   PlantConfig plant;
   SoilConfig soil;

@@ -1,12 +1,17 @@
 #pragma once
 /// The digging stroke as the firmware runs it: sensor readings arrive every subinterval
 /// (0.001 s), the control law runs every sample (0.01 s = `subintervals_per_sample` ticks) and
-/// its command is held until the next sample.
+/// its command is held until the next sample. The stroke may begin with `hold_samples`
+/// samples that hold the plan's start pose at rest (the controller's hold state), so that
+/// the machine is settled under control before it moves; the plan's sample k is then
+/// commanded at task sample hold_samples + k.
 ///
 /// The same object drives the in-process simulation (excavator-sim) and the controller on the
 /// bus, so both compute bit-identical commands from identical readings. Joint rates are the
-/// backward difference of the last two encoder readings (one subinterval apart); the encoders
-/// are the only position sensor, as on the machine.
+/// backward difference of the last two distinct encoder readings, divided by the plant
+/// subintervals between them (`SensorReading::source_tick`); the encoders are the only
+/// position sensor, as on the machine. On the bus a reading can arrive late or twice: a
+/// repeated reading keeps the last rate instead of reporting a false stop.
 ///
 /// on_subinterval(): O(1), no allocation, no OS call.
 #include <cstdint>
@@ -19,23 +24,31 @@ namespace excavator::control {
 struct SensorReading {
   JointVector theta_rad = JointVector::Zero();
   model::SensorForce bucket_force;
+  /// The plant subinterval the values were measured at; −1 means "the tick they are fed at"
+  /// (in-process simulation, where every reading is fresh).
+  std::int64_t source_tick = -1;
 };
 
 class DigTask {
  public:
   /// Keeps references to `controller` and `plan`; both must outlive the task.
   DigTask(const DiggingController& controller, const DesiredTrajectory& plan, int subintervals_per_sample,
-          double subinterval_s);
+          double subinterval_s, int hold_samples = 0);
 
   /// Feeds the reading of subinterval `tick` (0, 1, 2, …, consecutive). On a sample tick
   /// (tick % subintervals_per_sample == 0) runs the control law, fills `out` and returns true.
   /// After the last plan sample the task keeps holding the plan's end pose.
   bool on_subinterval(std::uint64_t tick, const SensorReading& reading, ControlOutput& out);
 
-  /// Index of the sample that the last command belongs to (−1 before the first).
+  /// Index of the task sample that the last command belongs to (−1 before the first).
   std::int64_t last_sample() const { return last_sample_; }
+  /// The plan sample the last command tracked: −1 before the first and during the hold.
+  std::int64_t last_plan_sample() const { return last_sample_ - hold_samples_; }
+  /// True while the start pose is held (no command yet counts as holding).
+  bool holding() const { return last_sample_ < hold_samples_; }
   /// True once every sample of the plan (k = 0..N−1) has been commanded.
-  bool finished() const { return last_sample_ + 1 >= static_cast<std::int64_t>(plan_.samples()); }
+  bool finished() const { return last_plan_sample() + 1 >= static_cast<std::int64_t>(plan_.samples()); }
+  int hold_samples() const { return hold_samples_; }
   /// The measurement the last command was computed from.
   const JointMeasurement& last_measurement() const { return measurement_; }
 
@@ -44,8 +57,10 @@ class DigTask {
   const DesiredTrajectory& plan_;
   int subintervals_per_sample_;
   double subinterval_s_;
+  int hold_samples_;
+  TrajectorySample rest_at_start_;
   bool have_previous_ = false;
-  std::uint64_t previous_tick_ = 0;
+  std::int64_t previous_source_tick_ = 0;
   JointVector previous_theta_rad_ = JointVector::Zero();
   JointMeasurement measurement_;
   std::int64_t last_sample_ = -1;

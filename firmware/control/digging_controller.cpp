@@ -10,6 +10,7 @@ const char* to_string(ControlStatus status) {
   switch (status) {
     case ControlStatus::ok: return "ok";
     case ControlStatus::actuator_singular: return "actuator singular (Γ not invertible)";
+    case ControlStatus::non_finite: return "non-finite command (NaN or infinite input)";
   }
   return "unknown";
 }
@@ -63,6 +64,13 @@ ControlOutput DiggingController::step(const TrajectorySample& desired, const Joi
 
   // Total input, Eq. (11), within what the cylinders can push or pull.
   out.command_N = u_primary + u_secondary;
+  if (!out.command_N.allFinite()) {
+    // A non-finite measurement (or model value) must never reach the cylinders: saturation
+    // would let NaN through. Zero command and a status; the caller's fault reaction holds.
+    out.status = ControlStatus::non_finite;
+    out.command_N.setZero();
+    return out;
+  }
   out.saturated_cylinders = model::saturate_cylinder_forces(limits_, out.command_N);
   out.feedforward_torque_Nm = tau_ff;
   out.commanded_torque_Nm = cyl.moment_arm_m.cwiseProduct(out.command_N);

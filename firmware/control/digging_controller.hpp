@@ -43,6 +43,7 @@ struct JointMeasurement {
 enum class ControlStatus {
   ok,
   actuator_singular,  ///< Γ is not invertible at θd or θ (a cylinder has no moment arm there)
+  non_finite,         ///< the command came out NaN or infinite (a non-finite input); zeroed
 };
 
 const char* to_string(ControlStatus status);

@@ -39,6 +39,12 @@ E2E_LAYOUT = {E2E_CRC_SIGNAL: (0, 8), E2E_COUNTER_SIGNAL: (8, 4)}
 MAX_CLASSICAL_DLC = 8
 MAX_STANDARD_ID = 0x7FF
 NO_RECEIVER = "Vector__XXX"
+# Types of the hand-written support headers (hal/protocol/*.hpp) that generated message structs
+# and enums share a namespace with.
+RESERVED_CPP_NAMES = frozenset((
+    "SignalStatus", "CodecStatus", "CodecResult", "SignalInfo", "PackedFrame", "Unpacked",
+    "RawEncoding", "E2eStatus", "E2eCounters", "E2eReceiver", "E2eReceiverConfig",
+    "MessageReceiver", "Received", "GeneratedMessage", "MessageTypes"))
 
 CPP_KEYWORDS = frozenset(
     "alignas alignof and and_eq asm auto bitand bitor bool break case catch char char8_t "
@@ -112,6 +118,7 @@ class Signal:
     line: int
     comment: str = ""
     values: dict[int, str] = field(default_factory=dict)
+    values_line: int = 0  # line of the VAL_ statement, for messages about it
     # Filled in by validate():
     raw_min: int = 0
     raw_max: int = 0
@@ -162,6 +169,7 @@ class Message:
     signals: list[Signal] = field(default_factory=list)
     comment: str = ""
     attributes: dict[str, object] = field(default_factory=dict)
+    attribute_lines: dict[str, int] = field(default_factory=dict)  # BA_ lines, for messages
 
     @property
     def payload_signals(self) -> list[Signal]:
@@ -442,6 +450,7 @@ class Parser:
         elif len(body) == 4 and body[1].text == "BO_":
             msg = self.net.message(_integer(body[2], self.path), keyword.line)
             msg.attributes[definition.name] = self._attribute_value(definition, body[3])
+            msg.attribute_lines[definition.name] = keyword.line
         elif len(body) >= 3 and body[1].text in ("BU_", "SG_", "EV_"):
             pass  # node, signal and env-var attributes do not affect the codec
         else:
@@ -463,6 +472,7 @@ class Parser:
             if value in sig.values:
                 raise self._error(name_token, f"VAL_ {sig.name}: value {value} listed twice")
             sig.values[value] = name_token.text
+        sig.values_line = keyword.line
 
 
 def parse_dbc(path: Path) -> Network:
@@ -494,24 +504,29 @@ def validate(net: Network) -> None:
         ids[msg.can_id] = msg.name
         if msg.name in names:
             fail(where, f"message name {msg.name} used twice")
+        if msg.name in RESERVED_CPP_NAMES or msg.name in CPP_KEYWORDS:
+            fail(where, f"message name {msg.name} would clash with a name of hal/protocol or C++")
         names.add(msg.name)
         if not 2 <= msg.dlc <= MAX_CLASSICAL_DLC:
             fail(where, f"{msg.name}: DLC {msg.dlc} outside 2..8 (E2E header needs 2 bytes)")
         if msg.sender not in net.nodes:
             fail(where, f"{msg.name}: sender {msg.sender} is not listed in BU_")
+        # Attribute problems point at the BA_ line when there is one, else at the BO_.
         cycle = net.attribute(msg, "GenMsgCycleTime")
         if cycle is None or cycle <= 0 or Fraction(cycle).denominator != 1:
-            fail(where, f"{msg.name}: needs a positive integer GenMsgCycleTime attribute")
+            fail(msg.attribute_lines.get("GenMsgCycleTime", where),
+                 f"{msg.name}: needs a positive integer GenMsgCycleTime attribute")
         data_id = net.attribute(msg, "E2EDataID")
+        data_id_line = msg.attribute_lines.get("E2EDataID", where)
         if data_id is None or not 0 <= data_id <= 0xFFFF or Fraction(data_id).denominator != 1:
-            fail(where, f"{msg.name}: needs an E2EDataID attribute in 0..65535")
+            fail(data_id_line, f"{msg.name}: needs an E2EDataID attribute in 0..65535")
         if int(data_id) in data_ids:
-            fail(where, f"{msg.name}: E2EDataID {int(data_id):#06x} already used by "
-                        f"{data_ids[int(data_id)]}")
+            fail(data_id_line, f"{msg.name}: E2EDataID {int(data_id):#06x} already used by "
+                               f"{data_ids[int(data_id)]}")
         data_ids[int(data_id)] = msg.name
         if major is not None and int(data_id) != (int(major) << 12) | msg.can_id:
-            fail(where, f"{msg.name}: E2EDataID must be ProtocolMajorVersion << 12 | ID = "
-                        f"{(int(major) << 12) | msg.can_id:#06x}, got {int(data_id):#06x}")
+            fail(data_id_line, f"{msg.name}: E2EDataID must be ProtocolMajorVersion << 12 | ID = "
+                               f"{(int(major) << 12) | msg.can_id:#06x}, got {int(data_id):#06x}")
         validate_signals(net, msg, fail)
     validate_value_tables(net, fail)
 
@@ -560,13 +575,22 @@ def validate_signals(net: Network, msg: Message, fail) -> None:
                 fail(sig.line, f"{label}: [min|max] needs raw [{sig.raw_min}, {sig.raw_max}] but "
                                f"a {sig.length}-bit {kind} field holds "
                                f"[{sig.field_min}, {sig.field_max}]")
+        # The next two cannot fire while the E2E header leaves 52 payload bits; they guard the
+        # C++ arithmetic (codec_support.hpp preconditions) should the layout ever change.
+        if not sig.signed and sig.raw_max >= 1 << 63:
+            fail(sig.line, f"{label}: unsigned raw values of 2^63 and more are not supported "
+                           "(the codec carries raw values as int64); use at most 63 bits or "
+                           "[min|max] below 2^63")
+        if sig.kind == "scaled" and max(abs(sig.raw_min), abs(sig.raw_max)) > 1 << 53:
+            fail(sig.line, f"{label}: a scaled signal's raw range must lie within +-2^53, "
+                           "where a double still holds every integer")
         if sig.values and sig.kind != "enum":
             fail(sig.line, f"{label}: internal: value table on a non-enum")
         if sig.values and not (sig.scale == 1 and sig.offset == 0):
-            fail(sig.line, f"{label}: a VAL_ table needs scale 1 and offset 0")
+            fail(sig.values_line, f"{label}: a VAL_ table needs scale 1 and offset 0")
         for value in sig.values:
             if not sig.raw_min <= value <= sig.raw_max:
-                fail(sig.line, f"{label}: VAL_ value {value} outside [min|max]")
+                fail(sig.values_line, f"{label}: VAL_ value {value} outside [min|max]")
     for name, (start, length) in E2E_LAYOUT.items():
         sig = next((s for s in msg.signals if s.name == name), None)
         if sig is None:
@@ -586,19 +610,21 @@ def validate_value_tables(net: Network, fail) -> None:
         for sig in msg.payload_signals:
             if not sig.values:
                 continue
-            if sig.name in message_names:
-                fail(sig.line, f"{msg.name}.{sig.name}: enum type name clashes with a message")
+            if sig.name in message_names or sig.name in RESERVED_CPP_NAMES:
+                fail(sig.values_line, f"{msg.name}.{sig.name}: the C++ enum {sig.name} would clash "
+                                      "with a message or a name of hal/protocol")
             first = tables.setdefault(sig.name, sig)
             if first is not sig and (first.values != sig.values or first.length != sig.length
                                      or first.signed != sig.signed):
-                fail(sig.line, f"{msg.name}.{sig.name}: signals named {sig.name} share one C++ "
-                               f"enum, so their VAL_ tables and fields must be identical "
-                               f"(first defined on line {first.line})")
+                fail(sig.values_line, f"{msg.name}.{sig.name}: signals named {sig.name} share one "
+                                      f"C++ enum, so their VAL_ tables and fields must be "
+                                      f"identical (first defined on line {first.values_line})")
             seen: set[str] = set()
             for name in sig.values.values():
                 identifier = enumerator(name)
                 if identifier in seen:
-                    fail(sig.line, f"{msg.name}.{sig.name}: VAL_ names collide as {identifier}")
+                    fail(sig.values_line, f"{msg.name}.{sig.name}: VAL_ names collide as "
+                                          f"{identifier}")
                 seen.add(identifier)
 
 
@@ -692,6 +718,41 @@ def doc_lines(text: str, indent: str, width: int = 96) -> list[str]:
     return [f"{indent}/// {line}" for line in lines]
 
 
+def api_overview(namespace: str, net: Network) -> str:
+    """The comment block at the top of the generated header: the whole API in one place."""
+    example = next((m for m in net.messages
+                    if any(s.kind == "scaled" for s in m.payload_signals)), net.messages[0])
+    first = example.payload_signals[0] if example.payload_signals else None
+    member = member_name(net, first) if first else ""
+    lines = f"""
+ API (namespace {namespace}; library target excavator_protocol; OS-free, allocation-free,
+ nothing throws; every function is O(DLC)):
+
+   struct <Message> {{ static constexpr kId, kDlc, kCycleTime_ms, kE2eDataId, kLockstepOnly,
+                      kSignals (SignalInfo per payload signal); <physical members, unit in name> }};
+   PackedFrame pack(const <Message>& msg, std::uint8_t alive_counter);
+       -> {{id, dlc, data[8] with CRC and counter filled in, result}}. result.ok(): send
+          payload(); otherwise (saturated: a value beyond [min|max] was clamped; invalid: NaN or
+          an unlisted enum) the frame is well-formed but must NOT be sent (docs/PROTOCOL.md).
+   Unpacked<Message> unpack<Message>(std::span<const std::uint8_t> payload);
+       -> {{result, msg}}. result: ok | out_of_range (a raw value outside [min|max] or without
+          VAL_ entry: a fault, do not use msg) | wrong_length. Does not check CRC or counter.
+   MessageReceiver<Message> (message_receiver.hpp): E2E check (length, CRC with data ID,
+       alive counter, timeout) and unpack in one call, every outcome counted.
+   bool is_known_id(id); kMessageIds; MessageTypes (std::tuple of every message type).
+   set_signal(msg, i, physical) / get_signal(msg, i): access by kSignals index, for tools.
+
+ Example (sender):   {example.name} msg{{}};{f" msg.{member} = ...;" if member else ""}
+                     const PackedFrame f = pack(msg, counter); counter = e2e_next_counter(counter);
+                     if (f.result.ok()) {{ send(f.id, f.payload()); }} else {{ latch a fault; }}
+ Example (receiver): MessageReceiver<{example.name}> rx{{1, timeout_ticks}};  // one per ID
+                     const auto r = rx.receive(bytes, now_ticks);
+                     if (r.usable()) {{ use(r.msg); }} else {{ latch a fault (r.e2e, r.codec say why); }}
+                     ... and every tick: if (rx.timed_out(now_ticks)) {{ latch a timeout fault; }}
+"""
+    return lines.strip("\n")
+
+
 # --------------------------------------------------------------------------------------------
 # C++ emission
 
@@ -708,18 +769,27 @@ class CppWriter:
         net = self.net
         dbc_name = Path(net.path).name
         self.emit(f"// GENERATED by hal/codegen/dbc_codegen.py from {dbc_name}. Do not edit: change")
-        self.emit("// the DBC and rebuild. Arithmetic lives in hal/protocol/codec_support.hpp, the E2E")
-        self.emit("// convention in hal/protocol/e2e_frame.hpp.")
+        self.emit("// the DBC and rebuild. Arithmetic lives in hal/protocol/codec_support.hpp, the result")
+        self.emit("// types in codec_result.hpp, the E2E convention in e2e_frame.hpp.")
+        self.emit("//")
+        self.out += [f"//{line}" if line else "//" for line in
+                     api_overview(self.namespace, net).split("\n")]
         self.emit("#pragma once")
         self.emit()
-        for include in ("array", "cstddef", "cstdint", "limits", "span", "string_view", "tuple"):
+        for include in ("array", "cstddef", "cstdint", "limits", "span", "string_view", "tuple",
+                        "type_traits"):
             self.emit(f"#include <{include}>")
         self.emit()
+        self.emit('#include "hal/protocol/codec_result.hpp"')
         self.emit('#include "hal/protocol/codec_support.hpp"')
         self.emit('#include "hal/protocol/e2e_frame.hpp"')
         self.emit()
         self.emit(f"namespace {self.namespace} {{")
         self.emit()
+        if self.namespace != "hal::protocol":
+            self.emit("// The support code (codec_support.hpp, e2e_frame.hpp) lives in hal::protocol.")
+            self.emit("using namespace ::hal::protocol;")
+            self.emit()
         self.emit(f"inline constexpr std::string_view kDbcFile = {cpp_string(dbc_name)};")
         self.emit(f"inline constexpr std::string_view kDbcVersion = {cpp_string(net.version)};")
         self.emit("/// SHA-256 of the DBC text this header was generated from.")
@@ -846,16 +916,17 @@ class CppWriter:
         self.emit_reflection(msg)
 
     def emit_pack(self, msg: Message) -> None:
-        self.emit(f"/// Packs `msg` with E2E protection into `frame`: all 8 bytes are written (bytes from")
-        self.emit(f"/// kDlc on are 0; transmit the first {msg.name}::kDlc), the alive counter is the low")
-        self.emit("/// 4 bits of `alive_counter`, the CRC is computed last. O(1); no allocation; never")
-        self.emit("/// throws. Returns ok; saturated (a value beyond [min|max] was clamped to the limit:")
-        self.emit("/// the frame is valid); or invalid (NaN or unlisted enum: do not send the frame).")
-        self.emit("/// result.signal_mask names the signals concerned (bit i = kSignals[i]).")
-        self.emit(f"[[nodiscard]] inline CodecResult pack(const {msg.name}& msg, "
-                  "std::uint8_t alive_counter,")
-        self.emit("                                      std::span<std::uint8_t, 8> frame) noexcept {")
-        self.emit("  CodecResult result{};")
+        self.emit(f"/// Packs `msg` into one E2E-protected {msg.name} frame: alive counter = low 4 bits of")
+        self.emit("/// `alive_counter`, CRC computed last over the data ID and bytes 1..kDlc-1. Out-of-range")
+        self.emit("/// values are clamped to the DBC limit (saturated), NaN and unlisted enums get a")
+        self.emit("/// placeholder (invalid); either way result.signal_mask names the signals and the frame")
+        self.emit("/// must not be sent. O(1); no allocation; never throws.")
+        maybe = "" if msg.payload_signals else "[[maybe_unused]] "
+        self.emit(f"[[nodiscard]] inline PackedFrame pack({maybe}const {msg.name}& msg, "
+                  "std::uint8_t alive_counter) noexcept {")
+        self.emit("  PackedFrame packed{};")
+        self.emit(f"  packed.id = {msg.name}::kId;")
+        self.emit(f"  packed.dlc = static_cast<std::uint8_t>({msg.name}::kDlc);")
         self.emit("  std::uint64_t le = 0U;")
         self.emit("  std::uint64_t be = 0U;")
         self.emit("  le = insert_field(le, std::int64_t{alive_counter & kE2eCounterMask}, "
@@ -876,37 +947,37 @@ class CppWriter:
             word = "le" if sig.little_endian else "be"
             self.emit("  {")
             self.emit(f"    const RawEncoding encoded = {call};")
-            self.emit(f"    result.note(encoded.status, {index}U);")
+            self.emit(f"    packed.result.note(encoded.status, {index}U);")
             self.emit(f"    {word} = insert_field({word}, encoded.raw, {sig.word_shift()}U, "
                       f"{sig.length}U);")
             self.emit("  }")
-        self.emit("  store_frame_words(le, be, frame);")
-        self.emit(f"  frame[kE2eCrcByte] = e2e_crc({msg.name}::kE2eDataId, "
-                  f"std::span<const std::uint8_t>(frame.data(), {msg.name}::kDlc));")
-        self.emit("  return result;")
+        self.emit("  store_frame_words(le, be, packed.data);")
+        self.emit(f"  packed.data[kE2eCrcByte] = e2e_crc({msg.name}::kE2eDataId, packed.payload());")
+        self.emit("  return packed;")
         self.emit("}")
         self.emit()
 
     def emit_unpack(self, msg: Message) -> None:
         payload = msg.payload_signals
-        self.emit(f"/// Decodes the payload signals of `payload` (exactly {msg.name}::kDlc bytes) into `msg`.")
-        self.emit("/// Neither CRC nor counter is checked here: pass the payload through an E2eReceiver")
-        self.emit("/// first. O(1); no allocation; never throws. Returns ok; out_of_range (a raw value")
-        self.emit("/// outside [min|max] or without VAL_ entry; all values are still written, for")
-        self.emit("/// diagnostics, but must not be used); or wrong_length (`msg` untouched).")
-        msg_param = "msg" if payload else "[[maybe_unused]] msg"
-        self.emit(f"[[nodiscard]] inline CodecResult unpack(std::span<const std::uint8_t> payload,")
-        self.emit(f"                                        {msg.name}& {msg_param}) noexcept {{")
+        self.emit(f"/// Decodes a {msg.name} payload (exactly kDlc bytes) and checks every raw value against")
+        self.emit("/// the DBC [min|max] (enums: against VAL_). CRC and counter are NOT checked here: use an")
+        self.emit("/// E2eReceiver first, or MessageReceiver for both. O(1); no allocation; never throws.")
+        self.emit("/// Called as unpack<" + msg.name + ">(payload) (codec_result.hpp), which finds this overload.")
+        self.emit(f"[[nodiscard]] inline Unpacked<{msg.name}> unpack_payload("
+                  f"std::type_identity<{msg.name}> /*message*/,")
+        self.emit("                                                std::span<const std::uint8_t> "
+                  "payload) noexcept {")
+        self.emit(f"  Unpacked<{msg.name}> out{{}};")
         self.emit(f"  if (payload.size() != {msg.name}::kDlc) {{")
-        self.emit("    return CodecResult{CodecStatus::wrong_length, 0U};")
+        self.emit("    out.result = CodecResult{CodecStatus::wrong_length, 0U};")
+        self.emit("    return out;")
         self.emit("  }")
-        self.emit("  CodecResult result{};")
         if any(s.little_endian for s in payload):
             self.emit("  const std::uint64_t le = load_le_word(payload);")
         if any(not s.little_endian for s in payload):
             self.emit("  const std::uint64_t be = load_be_word(payload);")
         for index, sig in enumerate(payload):
-            member = f"msg.{member_name(self.net, sig)}"
+            member = f"out.msg.{member_name(self.net, sig)}"
             word = "le" if sig.little_endian else "be"
             where = f"{word}, {sig.word_shift()}U, {sig.length}U"
             self.emit("  {")
@@ -919,22 +990,22 @@ class CppWriter:
                          f"{cpp_uint64(sig.raw_max)})")
             if sig.kind == "scaled":
                 raw = "raw" if sig.signed else "static_cast<std::int64_t>(raw)"
-                self.emit(f"    result.note({check}, {index}U);")
+                self.emit(f"    out.result.note({check}, {index}U);")
                 self.emit(f"    {member} = decode_scaled({raw}, {cpp_double(sig.scale)}, "
                           f"{cpp_double(sig.offset)});")
             elif sig.kind == "integer":
-                self.emit(f"    result.note({check}, {index}U);")
+                self.emit(f"    out.result.note({check}, {index}U);")
                 self.emit(f"    {member} = static_cast<{self.field_type(sig)}>(raw);")
             else:
                 underlying = integer_type(sig.length, sig.signed)
                 self.emit(f"    const auto value = static_cast<{sig.name}>("
                           f"static_cast<{underlying}>(raw));")
                 self.emit(f"    const bool good = {check} == SignalStatus::ok && is_listed(value);")
-                self.emit(f"    result.note(good ? SignalStatus::ok : SignalStatus::out_of_range, "
+                self.emit(f"    out.result.note(good ? SignalStatus::ok : SignalStatus::out_of_range, "
                           f"{index}U);")
                 self.emit(f"    {member} = value;")
             self.emit("  }")
-        self.emit("  return result;")
+        self.emit("  return out;")
         self.emit("}")
         self.emit()
 

@@ -1,9 +1,10 @@
 // hal/protocol/codec_support.hpp: the arithmetic that every generated codec shares.
 //
 // The DBC generator (hal/codegen/dbc_codegen.py) emits only constants and calls to the
-// functions below; all logic that can go wrong (rounding, clamping, sign extension, byte order)
-// lives here once, hand-written and unit-tested. Everything is constexpr or inline, allocates
-// nothing and never throws, so it is safe on the 1 ms hot path.
+// functions below (the result types are in codec_result.hpp): all logic that can go wrong
+// (rounding, clamping, sign extension, byte order) lives here once, hand-written and tested.
+// Everything is constexpr or inline, allocates nothing and never throws, so it is safe on the 1 ms
+// hot path.
 //
 // Bit numbering follows the DBC: a frame is 8 bytes, bit b is bit (b % 8) of byte (b / 8).
 // Intel (little-endian, "@1") signals are fields of the little-endian 64-bit frame word;
@@ -16,62 +17,10 @@
 #include <cstdint>
 #include <limits>
 #include <span>
-#include <string_view>
+
+#include "hal/protocol/codec_result.hpp"
 
 namespace hal::protocol {
-
-/// Outcome for one signal of a pack() or unpack() call.
-enum class SignalStatus : std::uint8_t {
-  ok = 0,
-  saturated = 1,     ///< pack: the value lay beyond the DBC [min|max] and was clamped to the limit.
-  invalid = 2,       ///< pack: NaN, or an enum value without a DBC VAL_ entry; a placeholder was written.
-  out_of_range = 3,  ///< unpack: the raw value lies outside [min|max] or has no VAL_ entry.
-};
-
-/// Outcome of a whole pack() or unpack() call; ordered by severity (the worst signal wins).
-enum class CodecStatus : std::uint8_t {
-  ok = 0,
-  saturated = 1,     ///< pack: at least one value was clamped; the frame is valid and may be sent.
-  invalid = 2,       ///< pack: at least one value had no encoding; do not send the frame.
-  out_of_range = 3,  ///< unpack: at least one signal failed its range check; do not use the values.
-  wrong_length = 4,  ///< unpack: the payload length differs from the message's DLC; nothing decoded.
-};
-
-/// Result of a generated pack()/unpack(): a status plus which signals caused it.
-struct CodecResult {
-  CodecStatus status = CodecStatus::ok;
-  /// Bit i set: payload signal i (index into the message's kSignals) did not come out ok.
-  std::uint64_t signal_mask = 0;
-
-  [[nodiscard]] constexpr bool ok() const noexcept { return status == CodecStatus::ok; }
-
-  /// Records the outcome of signal `index` (< 64); keeps the most severe status. O(1).
-  constexpr void note(SignalStatus signal_status, unsigned index) noexcept {
-    if (signal_status == SignalStatus::ok || index >= 64U) {
-      return;
-    }
-    signal_mask |= std::uint64_t{1} << index;
-    const auto as_codec = static_cast<CodecStatus>(signal_status);
-    if (static_cast<std::uint8_t>(as_codec) > static_cast<std::uint8_t>(status)) {
-      status = as_codec;
-    }
-  }
-};
-
-/// Compile-time description of one payload signal, as written in the DBC. For tools, logs and
-/// the conformance test (which checks it against its own reading of the DBC).
-struct SignalInfo {
-  std::string_view name;  ///< DBC signal name.
-  std::string_view unit;  ///< DBC unit string ("" if none).
-  unsigned start_bit;     ///< DBC start bit (Intel: LSB position; Motorola: MSB position).
-  unsigned length;        ///< Field length in bits, 1..64.
-  bool little_endian;     ///< true for Intel ("@1"), false for Motorola ("@0").
-  bool is_signed;         ///< true for "-" (two's complement raw value).
-  double scale;           ///< physical = raw * scale + offset.
-  double offset;
-  double minimum;  ///< DBC [min|max]: physical limits enforced by pack and unpack.
-  double maximum;
-};
 
 /// A raw field value together with how it was obtained.
 struct RawEncoding {
@@ -239,7 +188,8 @@ template <typename Integer>
   // Both bounds are exact in double: min() is 0 or -2^digits, and the upper bound is the power
   // of two one past max() (max() itself would round up for 64-bit types).
   const double upper_exclusive = std::ldexp(1.0, std::numeric_limits<Integer>::digits);
-  if (value < static_cast<double>(std::numeric_limits<Integer>::min()) || value >= upper_exclusive) {
+  if (value < static_cast<double>(std::numeric_limits<Integer>::min()) ||
+      value >= upper_exclusive) {
     return false;
   }
   field = static_cast<Integer>(value);

@@ -28,7 +28,8 @@ constexpr std::array<std::uint8_t, 256> make_table() noexcept {
 constexpr std::array<std::uint8_t, 256> kTable = make_table();
 
 // Feeds `data` through the raw register (no init, no final XOR).
-constexpr std::uint8_t update_register(std::uint8_t reg, std::span<const std::uint8_t> data) noexcept {
+constexpr std::uint8_t update_register(std::uint8_t reg,
+                                       std::span<const std::uint8_t> data) noexcept {
   for (const std::uint8_t byte : data) {
     reg = kTable[static_cast<std::uint8_t>(reg ^ byte)];
   }

@@ -74,7 +74,10 @@ bool E2eReceiver::timed_out(std::uint64_t now_ticks) const noexcept {
   return config_.timeout_ticks != 0U && now_ticks - last_accepted_ticks_ > config_.timeout_ticks;
 }
 
-void E2eReceiver::reset() noexcept { synchronised_ = false; }
+void E2eReceiver::reset() noexcept {
+  synchronised_ = false;
+  counter_remembered_ = false;
+}
 
 E2eStatus E2eReceiver::check(std::span<const std::uint8_t> payload,
                              std::uint64_t now_ticks) noexcept {
@@ -89,7 +92,15 @@ E2eStatus E2eReceiver::check(std::span<const std::uint8_t> payload,
 
   const std::uint8_t counter = e2e_counter(payload);
   if (!synchronised_ || timed_out(now_ticks)) {
+    // Resynchronising after a timeout accepts any fresh counter, but never the frame that was
+    // accepted last: a sender frozen on one frame must stay timed out, not be let in again
+    // once per timeout period.
+    if (counter_remembered_ && counter == last_counter_) {
+      saturating_add(counters_.repeated, 1U);
+      return E2eStatus::repeated;
+    }
     synchronised_ = true;
+    counter_remembered_ = true;
     ever_accepted_ = true;
     last_counter_ = counter;
     last_accepted_ticks_ = now_ticks;
@@ -97,8 +108,8 @@ E2eStatus E2eReceiver::check(std::span<const std::uint8_t> payload,
     return E2eStatus::initial;
   }
 
-  const auto delta = static_cast<std::uint8_t>(
-      (counter + kE2eCounterModulo - last_counter_) & kE2eCounterMask);
+  const auto delta =
+      static_cast<std::uint8_t>((counter + kE2eCounterModulo - last_counter_) & kE2eCounterMask);
   if (delta == 0U) {
     saturating_add(counters_.repeated, 1U);
     return E2eStatus::repeated;

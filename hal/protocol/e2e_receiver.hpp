@@ -10,6 +10,7 @@
 //   payload size != DLC                                  -> wrong_length    rejected
 //   CRC mismatch                                         -> bad_crc         rejected
 //   not synchronised (start, reset(), or timeout elapsed)-> initial         accepted, resync
+//     ... except after a timeout: the last accepted counter again -> repeated, rejected
 //   delta == 0                                           -> repeated        rejected (stale)
 //   delta == 1                                           -> ok              accepted
 //   2 <= delta <= max_delta_counter                      -> ok_some_lost    accepted, delta-1 lost
@@ -17,7 +18,9 @@
 //                                                          counter adopted (the next frame in
 //                                                          sequence is accepted again)
 // Rejections never refresh the timeout, so a sender that repeats one frame forever, or
-// whose frames all fail the CRC, times out like a silent one.
+// whose frames all fail the CRC, times out like a silent one and stays timed out. A sender
+// whose every frame jumps the counter (wrong_sequence) gets one frame accepted per timeout
+// period, as `initial`: its data is fresh, and the caller's fault logic sees the rejections.
 //
 // Relation to AUTOSAR E2E profile 1: same checks and status names, but counter modulo 16
 // (see e2e_frame.hpp), no SyncCounter (one in-sequence frame after a wrong sequence suffices;
@@ -109,8 +112,8 @@ class E2eReceiver {
   /// (never true after a first frame when the timeout is disabled). O(1).
   [[nodiscard]] bool timed_out(std::uint64_t now_ticks) const noexcept;
 
-  /// Forgets the sequence state so that the next good frame is accepted as `initial`.
-  /// Counters are kept. O(1).
+  /// Forgets the sequence state, the last counter included, so that the next good frame is
+  /// accepted as `initial` whatever its counter. Outcome counters are kept. O(1).
   void reset() noexcept;
 
   [[nodiscard]] const E2eCounters& counters() const noexcept { return counters_; }
@@ -126,6 +129,8 @@ class E2eReceiver {
   std::uint8_t last_counter_ = 0;
   bool synchronised_ = false;
   bool ever_accepted_ = false;
+  /// last_counter_ holds a counter seen since start or reset() (not just the initial 0).
+  bool counter_remembered_ = false;
 };
 
 }  // namespace hal::protocol

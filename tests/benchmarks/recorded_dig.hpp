@@ -1,61 +1,45 @@
 #pragma once
-/// The default dig (config/default.toml), run once in closed loop before anything is timed, so
-/// that the benchmarks time the controller and the plant at the states a real stroke visits:
-/// per control sample k, what DigTask handed the controller and the plant as it was when that
-/// sample's command arrived. Built on first use and kept for the whole process (benchmarks
-/// only read it).
+/// A real digging stroke, run once in closed loop before anything is timed, so that the
+/// benchmarks time the controller and the plant at the states a real stroke visits rather than
+/// at a made-up pose (the cost of the soil model, the saturation and the end-stop checks
+/// depends on where the tip is).
+///
+/// Per control sample k it keeps what DigTask handed the controller, the command the
+/// controller answered with, and the plant as it was right after that command was set. The
+/// default configuration (config/default.toml) is used, so the figures belong to the paper's
+/// experiment.
 #include <cstddef>
 #include <memory>
 #include <vector>
 
 #include "firmware/config/dig_configuration.hpp"
-#include "firmware/control/dig_task.hpp"
+#include "firmware/control/desired_trajectory.hpp"
+#include "firmware/control/digging_controller.hpp"
 #include "plant_sim/excavator_plant.hpp"
-#include "tools/common/config_file.hpp"
 
 namespace excavator::bench {
 
 struct RecordedDig {
   config::DigConfiguration config;
+  config::Scenario scenario = config::Scenario::homogeneous;
   control::ControllerSettings settings;
-  std::unique_ptr<control::DesiredTrajectory> plan;  ///< ~0.5 MB table: heap, as in excavator-sim
-  std::vector<control::JointMeasurement> measurements;  ///< index k: the controller's input at sample k
-  std::vector<plant::ExcavatorPlant> plants;  ///< index k: the plant right after sample k's command was set
+  /// ~0.5 MB table: on the heap, as excavator-sim keeps it.
+  std::unique_ptr<control::DesiredTrajectory> plan;
+  /// Index k: the controller's input at sample k.
+  std::vector<control::JointMeasurement> measurements;
+  /// Index k: the cylinder forces commanded at sample k.
+  std::vector<model::CylinderForces> commands_N;
+  /// Index k: the plant right after sample k's command was set (before its subintervals ran).
+  std::vector<plant::ExcavatorPlant> plants;
+
+  int subintervals_per_sample() const { return config.timing.subintervals_per_sample(); }
 };
 
-/// Records one stroke of `scenario` with the full or reduced controller model. The result is
-/// not movable (the controller keeps a reference to `config.nominal`), hence the unique_ptr.
-inline std::unique_ptr<RecordedDig> record_dig(config::Scenario scenario, model::CoriolisModel coriolis) {
-  auto dig = std::make_unique<RecordedDig>();
-  dig->config = tools::load_dig_configuration(std::nullopt);
-  dig->config.controller.reduced_model = coriolis == model::CoriolisModel::neglected;
-  if (!config::controller_settings(dig->config.controller, dig->settings)) return nullptr;
-  dig->plan = std::make_unique<control::DesiredTrajectory>();
-  const control::TrajectoryBuild build = control::build_desired_trajectory(
-      dig->config.nominal, dig->config.trajectory, config::expected_soil(dig->config, scenario),
-      dig->config.timing.sample_period_s, *dig->plan);
-  if (build.status != control::TrajectoryStatus::ok) return nullptr;
-
-  const control::DiggingController controller(dig->config.nominal, dig->settings);
-  const int per_sample = dig->config.timing.subintervals_per_sample();
-  control::DigTask task(controller, *dig->plan, per_sample, dig->config.timing.subinterval_s);
-  plant::ExcavatorPlant plant(dig->config.plant, config::plant_soil(dig->config.soil, scenario),
-                              dig->config.timing.subinterval_s, dig->plan->at(0).theta_rad);
-  const std::size_t n = dig->plan->samples();
-  dig->measurements.reserve(n);
-  dig->plants.reserve(n);
-  control::ControlOutput out;
-  for (std::uint64_t tick = 0; tick < n * static_cast<std::uint64_t>(per_sample); ++tick) {
-    const plant::PlantSensors sensed = plant.sensors();
-    if (task.on_subinterval(tick, control::SensorReading{sensed.theta_rad, sensed.bucket_force}, out)) {
-      plant.set_command(out.command_N);
-      dig->measurements.push_back(task.last_measurement());
-      dig->plants.push_back(plant);
-    }
-    plant.step();
-  }
-  return dig;
-}
+/// The stroke of `scenario` with the full or the reduced controller model, recorded on first
+/// use and kept for the whole process (the benchmarks only read it; there are four variants
+/// at most). Aborts with a message if the default configuration cannot be run, since then no
+/// figure would mean anything.
+const RecordedDig& recorded_dig(config::Scenario scenario, model::CoriolisModel coriolis);
 
 /// The samples timed one by one: at rest before the cut, the steep entry (fastest joints),
 /// the deepest point of the drag (largest soil force), and the curl-out.

@@ -1,1 +1,31 @@
-# tests of hal/can
+# Tests of hal/can.
+#
+# Unit tests (label unit) run anywhere: the virtual bus, the fault-injecting decorator, error
+# accounting and the candump log format.
+excavator_add_gtest(test_hal_can
+  SOURCES
+    test_bus_health.cpp
+    test_can_frame.cpp
+    test_candump_log.cpp
+    test_fault_injecting_bus.cpp
+    test_frame_ring.cpp
+    test_id_filter.cpp
+    test_virtual_bus.cpp
+  LIBS excavator_can excavator_allocation_counter
+  LABELS unit)
+
+# SocketCanBus over a real vcan0 (label hil): one ctest entry runs the whole binary inside
+# tools/vcan-sandbox (a user-mode Linux kernel with CAN where the host has none), so the test
+# binary cannot be discovered test by test on the host. Linux only; not when cross-compiling
+# (the sandbox runs host binaries).
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux" AND NOT CMAKE_CROSSCOMPILING)
+  cmake_path(SET VCAN_SANDBOX NORMALIZE "${CMAKE_CURRENT_SOURCE_DIR}/../../tools/vcan-sandbox")
+  add_executable(test_hal_can_socketcan test_socket_can_bus.cpp)
+  excavator_target_defaults(test_hal_can_socketcan)
+  target_link_libraries(test_hal_can_socketcan PRIVATE
+    excavator_can excavator_allocation_counter GTest::gtest GTest::gtest_main)
+  add_test(NAME hal_can_socketcan
+    COMMAND "${VCAN_SANDBOX}" --timeout 120 -- $<TARGET_FILE:test_hal_can_socketcan>)
+  # The TIMEOUT leaves room for a first run that has to install user-mode-linux and can-utils.
+  set_tests_properties(hal_can_socketcan PROPERTIES LABELS hil TIMEOUT 300)
+endif()

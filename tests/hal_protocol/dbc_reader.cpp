@@ -82,13 +82,13 @@ DbcFile read_dbc(const std::string& path) {
   }
   DbcFile dbc;
   dbc.path = path;
-  static const std::regex message_re(R"(^BO_\s+(\d+)\s+(\w+)\s*:\s*(\d+)\s+(\w+)\s*$)");
+  static const std::regex message_re(R"re(^BO_\s+(\d+)\s+(\w+)\s*:\s*(\d+)\s+(\w+)\s*$)re");
   static const std::regex signal_re(
-      R"(^SG_\s+(\w+)\s*:\s*(\d+)\|(\d+)@([01])([+-])\s*\(([^,]+),([^)]+)\)\s*)"
-      R"(\[([^|]+)\|([^\]]+)\]\s*"([^"]*)"\s*(.*)$)");
-  static const std::regex attribute_re(R"(^BA_\s+"(\w+)"\s+BO_\s+(\d+)\s+(-?\d+)\s*;\s*$)");
-  static const std::regex value_table_re(R"(^VAL_\s+(\d+)\s+(\w+)\s+(.*);\s*$)");
-  static const std::regex value_entry_re(R"((-?\d+)\s+"([^"]*)")");
+      R"re(^SG_\s+(\w+)\s*:\s*(\d+)\|(\d+)@([01])([+-])\s*\(([^,]+),([^)]+)\)\s*)re"
+      R"re(\[([^|]+)\|([^\]]+)\]\s*"([^"]*)"\s*(.*)$)re");
+  static const std::regex attribute_re(R"re(^BA_\s+"(\w+)"\s+BO_\s+(\d+)\s+(-?\d+)\s*;\s*$)re");
+  static const std::regex value_table_re(R"re(^VAL_\s+(\d+)\s+(\w+)\s+(.*);\s*$)re");
+  static const std::regex value_entry_re(R"re((-?\d+)\s+"([^"]*)")re");
 
   std::string text;
   int line = 0;
@@ -154,6 +154,7 @@ DbcFile read_dbc(const std::string& path) {
       if (message == nullptr) {
         fail(path, line, "BA_ for an unknown message");
       }
+      message->attributes[m[1]] = std::stol(m[3]);
       if (m[1] == "GenMsgCycleTime") {
         message->cycle_time_ms = std::stol(m[3]);
       } else if (m[1] == "E2EDataID") {

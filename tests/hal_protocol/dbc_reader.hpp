@@ -1,7 +1,7 @@
 // tests/hal_protocol/dbc_reader.hpp: a deliberately small, independent DBC reader for tests.
 //
 // It shares no code with the generator (hal/codegen/dbc_codegen.py): it reads the BO_, SG_,
-// BA_ "GenMsgCycleTime"/"E2EDataID" and VAL_ lines of a DBC by itself, so that a test that
+// BA_ ... BO_ and VAL_ lines of a DBC by itself, so that a test that
 // compares the generated codec against it catches a generator bug instead of repeating it.
 // Limitation, on purpose: every statement it reads must sit on one line (true for the
 // project's DBCs); everything else in the file is skipped.
@@ -47,6 +47,8 @@ struct DbcMessage {
   std::vector<DbcSignal> signals;  // file order, E2E signals included
   long cycle_time_ms = -1;         // -1: attribute missing
   long e2e_data_id = -1;
+  /// Every integer BO_ attribute of this message (BA_ "name" BO_ id value;), enums as index.
+  std::map<std::string, long> attributes;
 
   /// Payload signals (all but E2eCrc / E2eCounter) in file order.
   [[nodiscard]] std::vector<const DbcSignal*> payload() const;

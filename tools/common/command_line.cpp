@@ -42,7 +42,7 @@ CommandLine::CommandLine(int argc, char** argv, const std::set<std::string>& wit
         throw UsageError("option --" + name + " needs a value");
       }
     } else {
-      throw UsageError("unknown option '--" + name + "' (see --help)");
+      throw UsageError("unknown option '--" + name + "'");
     }
   }
 }

@@ -50,8 +50,13 @@ class Binder {
     fail(std::string(*paths.begin()), "is missing (and has no default)");
   }
 
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw ConfigError(key, current_source_ + ": key '" + key + "' " + what);
+  // The message names the file the offending key came from: the user's file when it sets
+  // that key (or, for a cross check, the key just read), else the built-in defaults.
+  [[noreturn]] void fail(const std::string& key, const std::string& what, const std::string& related_key = "") const {
+    const bool from_user = user_.at_path(key).node() != nullptr ||
+                           (!related_key.empty() && user_.at_path(related_key).node() != nullptr) ||
+                           (key == current_key_ && current_source_ == source_);
+    throw ConfigError(key, (from_user ? source_ : std::string("built-in defaults")) + ": key '" + key + "' " + what);
   }
 
   double number(std::initializer_list<std::string_view> paths, double min, double max, bool min_open = false) {
@@ -133,6 +138,10 @@ class Binder {
     for (const auto& [k, node] : t) {
       const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
       if (const toml::table* sub = node.as_table()) {
+        // An empty table that is not one of ours (a misspelled [modle]) is an error too.
+        if (sub->empty() && defaults_.at_path(key).node() == nullptr) {
+          throw ConfigError(key, source_ + ": unknown table '[" + key + "]' (see config/default.toml for every key)");
+        }
         walk(*sub, key);
       } else if (known_.count(key) == 0) {
         throw ConfigError(key, source_ + ": unknown key '" + key + "' (see config/default.toml for every key)");
@@ -188,7 +197,9 @@ model::ExcavatorParameters bind_excavator(Binder& b, const std::string& prefix) 
     s.bore_m = num("hydraulics." + name + ".bore_m", 0.0, 2.0, true);
     s.rod_m = num("hydraulics." + name + ".rod_m", 0.0, 2.0, true);
     if (!(s.rod_m < s.bore_m)) {
-      b.fail(prefix + ".hydraulics." + name + ".rod_m", "must be smaller than the bore");
+      b.fail(prefix + ".hydraulics." + name + ".rod_m",
+             "must be smaller than " + prefix + ".hydraulics." + name + ".bore_m",
+             prefix + ".hydraulics." + name + ".bore_m");
     }
     return s;
   };
@@ -294,8 +305,25 @@ config::DigConfiguration load_dig_configuration_from_text(std::string_view user_
   c.timing.subinterval_s = b.number({"timing.subinterval_s"}, 0.0, 10.0, true);
   const double ratio = c.timing.sample_period_s / c.timing.subinterval_s;
   if (!(ratio >= 1.0) || std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
-    b.fail("timing.sample_period_s", "must be a whole multiple (≥ 1) of timing.subinterval_s");
+    b.fail("timing.sample_period_s", "must be a whole multiple (≥ 1) of timing.subinterval_s", "timing.subinterval_s");
   }
+  const auto whole_samples = [&](std::string_view key) {
+    const double seconds = b.number({key}, 0.0, 60.0);
+    const double samples = seconds / c.timing.sample_period_s;
+    if (std::abs(samples - std::round(samples)) > 1e-9 * (1.0 + samples)) {
+      b.fail(std::string(key), "must be a whole number of timing.sample_period_s");
+    }
+    return static_cast<int>(std::lround(samples));
+  };
+  c.timing.hold_before_dig_samples = whole_samples("timing.hold_before_dig_s");
+  c.timing.hold_after_dig_samples = whole_samples("timing.hold_after_dig_s");
+
+  c.runtime.sensor_timeout_subintervals = static_cast<int>(b.integer({"runtime.sensor_timeout_subintervals"}, 1, 1000));
+  c.runtime.command_timeout_subintervals = static_cast<int>(b.integer({"runtime.command_timeout_subintervals"}, 1, 1000));
+  c.runtime.lockstep_reply_timeout_s = b.number({"runtime.lockstep_reply_timeout_s"}, 0.0, 10.0, true);
+  c.runtime.lockstep_command_timeout_s = b.number({"runtime.lockstep_command_timeout_s"}, 0.0, 60.0, true);
+  c.runtime.status_period_s = b.number({"runtime.status_period_s"}, 0.0, 10.0, true);
+  c.runtime.plant_wait_timeout_s = b.number({"runtime.plant_wait_timeout_s"}, 0.0, 3600.0, true);
 
   c.nominal = bind_excavator(b, "model");
   check_actuation_over_limits(b, c.nominal, "model");

@@ -59,10 +59,16 @@ int main(int argc, char** argv) {
     }
     if (!cli.flag("quiet")) {
       tools::print_error_table(std::cout, run.summary);
-      if (run.saturated_commands > 0 || run.end_stop_hits > 0 || run.fault_samples > 0) {
+      if (run.saturated_commands > 0 || run.end_stop_hits > 0 || run.fault_samples > 0 || run.unencodable_frames > 0) {
         std::cout << "  warning: " << run.saturated_commands << " saturated commands, " << run.end_stop_hits
-                  << " end-stop subintervals, " << run.fault_samples << " faulted samples\n";
+                  << " end-stop subintervals, " << run.fault_samples << " faulted samples, " << run.unencodable_frames
+                  << " values the bus cannot carry\n";
       }
+    }
+    if (cli.flag("check") && !run.summary.paper_error_norm_over_n_rad) {
+      // The paper has no table for free motion: nothing to check, which is not a failure.
+      if (!cli.flag("quiet")) std::cout << "  --check: the paper has no table for this scenario\n";
+      return 0;
     }
     if (cli.flag("check") && !tools::meets_paper_table(run.summary)) return 1;
     return 0;

@@ -5,6 +5,7 @@
 
 #include "firmware/control/dig_task.hpp"
 #include "firmware/model/kinematics.hpp"
+#include "hal/link/bus_round_trip.hpp"
 #include "plant_sim/excavator_plant.hpp"
 #include "tools/common/allocation_counter.hpp"
 #include "tools/common/paper_reference.hpp"
@@ -20,7 +21,9 @@ SimulationRun run_simulation(const config::DigConfiguration& config, config::Sce
   if (build.status != control::TrajectoryStatus::ok) {
     throw SetupError(std::string("cannot plan the stroke: ") + control::to_string(build.status) + " at sample " +
                      std::to_string(build.failed_sample) +
-                     (build.violated_joint >= 0 ? " (joint theta" + std::to_string(build.violated_joint + 2) + ")" : ""));
+                     (build.violated_joint >= 0 ? " (joint theta" + std::to_string(build.violated_joint + 2) + ")" : "") +
+                     "; check trajectory.start_m, trajectory.end_m, trajectory.depth_m and the model's link lengths"
+                     " and joint limits");
   }
   control::ControllerSettings settings;
   if (!config::controller_settings(config.controller, settings)) {
@@ -28,25 +31,36 @@ SimulationRun run_simulation(const config::DigConfiguration& config, config::Sce
   }
   const control::DiggingController controller(config.nominal, settings);
   const int per_sample = config.timing.subintervals_per_sample();
-  control::DigTask task(controller, *plan, per_sample, config.timing.subinterval_s);
+  control::DigTask task(controller, *plan, per_sample, config.timing.subinterval_s,
+                        config.timing.hold_before_dig_samples);
   plant::ExcavatorPlant plant(config.plant, config::plant_soil(config.soil, scenario), config.timing.subinterval_s,
                               plan->at(0).theta_rad);
 
   SimulationRun run;
   const std::size_t n = plan->samples();
   run.rows.reserve(n);
-  const std::uint64_t ticks = static_cast<std::uint64_t>(n) * static_cast<std::uint64_t>(per_sample);
+  // The hold before the stroke runs too (its samples are not logged), so that this run and the
+  // controller on the bus see the same machine from the first tick on.
+  const std::uint64_t ticks = static_cast<std::uint64_t>(n + static_cast<std::size_t>(task.hold_samples())) *
+                              static_cast<std::uint64_t>(per_sample);
 
   const std::uint64_t allocations_before = heap_allocations();
   control::ControlOutput out;
+  control::SensorReading reading;  // a reading the bus could not carry leaves the last one
   for (std::uint64_t tick = 0; tick < ticks; ++tick) {
-    const plant::PlantSensors sensed = plant.sensors();
-    const control::SensorReading reading{sensed.theta_rad, sensed.bucket_force};
+    // Readings and commands take the bus's path through the DBC codec, as in the HIL run.
+    if (!hal::link::round_trip_sensors(plant.sensors(), reading)) ++run.unencodable_frames;
     if (task.on_subinterval(tick, reading, out)) {
-      plant.set_command(out.command_N);
+      model::CylinderForces command_N = out.command_N;
+      if (!hal::link::round_trip_command(out.command_N, command_N)) ++run.unencodable_frames;
+      plant.set_command(command_N);
       if (out.saturated_cylinders > 0) ++run.saturated_commands;
       if (out.status != control::ControlStatus::ok) ++run.fault_samples;
-      const control::TrajectorySample& d = plan->at(static_cast<std::size_t>(task.last_sample()));
+      if (task.holding()) {
+        plant.step();
+        continue;
+      }
+      const control::TrajectorySample& d = plan->at(static_cast<std::size_t>(task.last_plan_sample()));
       SampleRecord r;
       r.t_s = d.time_s;
       r.theta_d_rad = d.theta_rad;

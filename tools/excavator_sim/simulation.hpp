@@ -23,6 +23,7 @@ struct SimulationRun {
   std::uint64_t saturated_commands = 0;  ///< samples where a cylinder command hit its limit
   std::uint64_t end_stop_hits = 0;       ///< plant subintervals with a joint on an end stop
   std::uint64_t fault_samples = 0;       ///< samples whose control status was not ok
+  std::uint64_t unencodable_frames = 0;  ///< readings or commands the DBC could not carry
 };
 
 /// Runs the whole stroke of `scenario`. Throws SetupError when the plan cannot be built.

@@ -1,0 +1,114 @@
+#include "firmware/app/control_loop.hpp"
+
+namespace excavator::app {
+
+namespace {
+
+constexpr double kNsPerUs = 1000.0;
+
+void send_actions(const TickActions& actions, ControllerIo& io, DigControllerApp& app, std::uint64_t overruns) {
+  if (actions.send_command) io.send_command(actions.command_N);
+  if (actions.send_status) io.send_status(app.status(overruns));
+}
+
+std::uint64_t run_realtime(const LoopSettings& s, LoopClock& clock, ControllerIo& io, DigControllerApp& app,
+                           LoopStatistics& stats) {
+  const std::int64_t sample_ns = s.subinterval_ns * s.subintervals_per_sample;
+  std::int64_t origin_ns = clock.now_ns() + s.subinterval_ns;
+  SensorSnapshot sensors;
+  std::uint64_t tick = 0;
+  for (; tick < s.max_ticks && !app.finished(); ++tick) {
+    const bool was_waiting = app.state() == ControllerState::wait_for_plant;
+    const std::int64_t scheduled_ns = origin_ns + static_cast<std::int64_t>(tick) * s.subinterval_ns;
+    clock.sleep_until(scheduled_ns);
+    const std::int64_t start_ns = clock.now_ns();
+    const std::int64_t late_ns = start_ns - scheduled_ns;
+    const bool catching_up = late_ns > s.subinterval_ns;
+    if (catching_up) {
+      ++stats.subinterval_overruns;
+      clock.yield();
+    }
+    io.read_sensors(sensors);
+    const TickActions actions = app.on_tick(tick, sensors, start_ns, catching_up);
+    send_actions(actions, io, app, stats.subinterval_overruns);
+    const std::int64_t end_ns = clock.now_ns();
+    if (actions.sample_tick) {
+      app.on_command_sent(end_ns);
+      // The sample this command belongs to began at the tick's scheduled start.
+      if (end_ns - scheduled_ns > sample_ns) ++stats.sample_deadline_misses;
+    }
+    stats.wakeup_latency_us.record(static_cast<double>(late_ns) / kNsPerUs);
+    stats.compute_us.record(static_cast<double>(end_ns - start_ns) / kNsPerUs);
+    ++stats.ticks;
+    if (was_waiting && app.state() != ControllerState::wait_for_plant) {
+      // The schedule of the stroke starts when the plant appears: whatever the start-up
+      // phase fell behind (a plant starting up on the same CPU) is not the dig's backlog.
+      origin_ns = end_ns - static_cast<std::int64_t>(tick) * s.subinterval_ns;
+    }
+  }
+  return tick;
+}
+
+std::uint64_t run_lockstep(const LoopSettings& s, LoopClock& clock, ControllerIo& io, DigControllerApp& app,
+                           LoopStatistics& stats) {
+  const auto per_sample = static_cast<std::uint32_t>(s.subintervals_per_sample);
+  SensorSnapshot sensors;
+  std::uint64_t tick = 0;             // loop ticks, including those spent waiting for the plant
+  std::uint32_t plant_tick = 0;       // the plant subinterval whose sensors come next
+  std::uint32_t requested_up_to = 0;  // highest SYNC tick sent
+  std::int64_t requested_ns = 0;
+  for (; tick < s.max_ticks && !app.finished(); ++tick) {
+    const ControllerState state = app.state();
+    const bool active = state == ControllerState::hold || state == ControllerState::dig ||
+                        state == ControllerState::done;
+    const bool waiting = state == ControllerState::wait_for_plant;
+    if (waiting) {
+      // SYNC(0) asks for the initial state, again after each reply timeout until the plant
+      // answers (it may start after us).
+      if (tick == 0 || clock.now_ns() - requested_ns >= s.lockstep_reply_timeout_ns) {
+        requested_ns = clock.now_ns();
+        io.send_sync(0);
+      }
+      requested_up_to = 0;
+    } else if (active && plant_tick > requested_up_to) {
+      // The command for the sample just computed is on the bus: ask for the whole next
+      // sample period at once. The plant answers each SYNC in order, so the readings stay
+      // those of consecutive subintervals; only the round trip per sample remains.
+      requested_ns = clock.now_ns();
+      const std::uint32_t last = plant_tick - plant_tick % per_sample + per_sample;
+      for (std::uint32_t k = requested_up_to + 1; k <= last; ++k) io.send_sync(k);
+      requested_up_to = last;
+    }
+    bool answered = false;
+    if (active || waiting) {
+      answered = io.read_next_sensor_set(sensors, clock.now_ns() + s.lockstep_reply_timeout_ns);
+    } else {
+      io.read_sensors(sensors);
+    }
+    const std::int64_t start_ns = clock.now_ns();
+    const TickActions actions = app.on_tick(tick, sensors, start_ns);
+    send_actions(actions, io, app, 0);
+    const std::int64_t end_ns = clock.now_ns();
+    if (actions.sample_tick) app.on_command_sent(end_ns);
+    if (answered && plant_tick % per_sample == 0) {
+      stats.wakeup_latency_us.record(static_cast<double>(start_ns - requested_ns) / kNsPerUs);
+    }
+    stats.compute_us.record(static_cast<double>(end_ns - start_ns) / kNsPerUs);
+    ++stats.ticks;
+    const ControllerState now = app.state();
+    const bool now_active = now == ControllerState::hold || now == ControllerState::dig || now == ControllerState::done;
+    if (now_active && answered) ++plant_tick;
+    if (now == ControllerState::safe_hold) clock.sleep_until(start_ns + s.subinterval_ns);
+  }
+  return tick;
+}
+
+}  // namespace
+
+std::uint64_t run_control_loop(const LoopSettings& settings, LoopClock& clock, ControllerIo& io,
+                               DigControllerApp& app, LoopStatistics& stats) {
+  return settings.mode == LoopMode::realtime ? run_realtime(settings, clock, io, app, stats)
+                                             : run_lockstep(settings, clock, io, app, stats);
+}
+
+}  // namespace excavator::app

@@ -1,0 +1,148 @@
+#include "firmware/app/dig_controller_app.hpp"
+
+#include <cmath>
+
+namespace excavator::app {
+
+namespace {
+
+// A reading this far outside the joint box cannot be a real pose: the end stops are at the
+// limits, so only a failed encoder reports it.
+constexpr double kPlausibilityMargin_rad = 0.05;
+
+std::uint64_t whole_ticks(double seconds, double subinterval_s) {
+  return static_cast<std::uint64_t>(std::llround(seconds / subinterval_s));
+}
+
+bool outside(const model::JointLimits& box, const model::JointVector& theta_rad) {
+  for (int i = 0; i < 3; ++i) {
+    if (!(theta_rad(i) >= box.lower_rad(i) && theta_rad(i) <= box.upper_rad(i))) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+DigControllerApp::DigControllerApp(control::DigTask& task, ControllerLog& log, const config::TimingConfig& timing,
+                                   const config::RuntimeConfig& runtime, const model::JointLimits& joint_limits)
+    : task_(task),
+      log_(log),
+      per_sample_(timing.subintervals_per_sample()),
+      sensor_timeout_ticks_(runtime.sensor_timeout_subintervals),
+      hold_after_samples_(timing.hold_after_dig_samples),
+      plant_wait_ticks_(whole_ticks(runtime.plant_wait_timeout_s, timing.subinterval_s)),
+      status_period_ticks_(whole_ticks(runtime.status_period_s, timing.subinterval_s)),
+      plausible_(joint_limits) {
+  plausible_.lower_rad.array() -= kPlausibilityMargin_rad;
+  plausible_.upper_rad.array() += kPlausibilityMargin_rad;
+  if (status_period_ticks_ == 0) status_period_ticks_ = 1;
+}
+
+void DigControllerApp::start() { enter(ControllerState::wait_for_plant); }
+
+void DigControllerApp::enter(ControllerState state) {
+  if (state != state_) status_due_ = true;
+  state_ = state;
+}
+
+void DigControllerApp::latch(FaultCode fault, std::uint64_t tick) {
+  if (fault_ == FaultCode::none) {
+    fault_ = fault;
+    fault_tick_ = tick;
+  }
+  enter(ControllerState::safe_hold);
+}
+
+ControllerStatusReport DigControllerApp::status(std::uint64_t cycle_overruns) const {
+  return {state_, reported_fault(), rejected_, lost_, cycle_overruns};
+}
+
+TickActions DigControllerApp::on_tick(std::uint64_t tick, const SensorSnapshot& sensors, std::int64_t now_ns,
+                                      bool catching_up) {
+  TickActions actions;
+  if (!started_clock_) {
+    started_clock_ = true;
+    start_tick_ = tick;
+  }
+  rejected_ = sensors.rejected_frames;
+  lost_ = sensors.lost_frames;
+  if (sensors.last_rejection != FaultCode::none) last_rejection_ = sensors.last_rejection;
+  if (sensors.complete) last_complete_tick_ = tick;
+
+  const bool active = state_ == ControllerState::hold || state_ == ControllerState::dig ||
+                      state_ == ControllerState::done;
+  if (state_ == ControllerState::wait_for_plant) {
+    if (sensors.bus_off) {
+      latch(FaultCode::bus_off, tick);
+    } else if (sensors.complete && sensors.plant_status_seen && sensors.plant_state != PlantState::locked) {
+      origin_tick_ = tick;
+      missing_ticks_ = 0;
+      enter(ControllerState::hold);
+    } else if (tick - start_tick_ >= plant_wait_ticks_) {
+      latch(FaultCode::heartbeat_timeout, tick);
+    }
+  } else if (active) {
+    if (sensors.complete) {
+      missing_ticks_ = 0;
+    } else if (!catching_up) {
+      ++missing_ticks_;
+    }
+    if (sensors.value_out_of_range || (sensors.complete && outside(plausible_, sensors.reading.theta_rad))) {
+      latch(FaultCode::value_out_of_range, tick);
+    } else if (sensors.bus_off) {
+      latch(FaultCode::bus_off, tick);
+    } else if (sensors.plant_status_seen && sensors.plant_state == PlantState::locked) {
+      latch(FaultCode::plant_locked, tick);
+    } else if (missing_ticks_ >= sensor_timeout_ticks_) {
+      latch(FaultCode::sensor_timeout, tick);
+    }
+  }
+
+  if (state_ == ControllerState::hold || state_ == ControllerState::dig || state_ == ControllerState::done) {
+    control::ControlOutput out;
+    if (task_.on_subinterval(tick - origin_tick_, sensors.reading, out)) {
+      if (out.status != control::ControlStatus::ok) {
+        latch(FaultCode::unreachable_target, tick);
+      } else {
+        actions.send_command = true;
+        actions.sample_tick = true;
+        actions.command_N = out.command_N;
+        pending_.task_sample = task_.last_sample();
+        pending_.plan_sample = task_.last_plan_sample();
+        pending_.tick = tick - origin_tick_;
+        pending_.source_tick = sensors.reading.source_tick;
+        pending_.time_ns = now_ns;
+        pending_.measured = task_.last_measurement();
+        pending_.output = out;
+        pending_valid_ = true;
+        if (task_.finished()) {
+          if (state_ == ControllerState::done) ++done_samples_;
+          enter(ControllerState::done);
+          if (done_samples_ >= hold_after_samples_) finished_ = true;
+        } else {
+          enter(task_.holding() ? ControllerState::hold : ControllerState::dig);
+        }
+        pending_.state = state_;
+      }
+    }
+  }
+
+  if (state_ == ControllerState::safe_hold && tick - fault_tick_ >= 3 * status_period_ticks_) {
+    finished_ = true;  // the fault has been on the bus for three heartbeats
+  }
+  if (status_due_ || tick - last_status_tick_ >= status_period_ticks_ || finished_) {
+    actions.send_status = true;
+    status_due_ = false;
+    last_status_tick_ = tick;
+  }
+  return actions;
+}
+
+void DigControllerApp::on_command_sent(std::int64_t now_ns) {
+  if (!pending_valid_) return;
+  pending_.time_ns = now_ns;
+  log_.append(pending_);
+  pending_valid_ = false;
+}
+
+}  // namespace excavator::app

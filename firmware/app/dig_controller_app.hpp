@@ -1,0 +1,101 @@
+#pragma once
+/// The controller firmware's behaviour, one subinterval at a time: the state machine, the
+/// watchdog and the fault reactions around the DigTask. It sees only a SensorSnapshot per tick
+/// and answers with what to send; pacing and I/O belong to the loop (control_loop.hpp), so the
+/// same logic runs in real time, in lockstep and in unit tests.
+///
+/// Reactions (docs/RUNTIME.md):
+/// - no complete sensor set for `sensor_timeout_subintervals` consecutive on-schedule ticks →
+///   sensor_timeout. Ticks the loop runs back to back to catch up after a stall do not count:
+///   no time passes between them, so the plant (stalled by the same hiccup) cannot have sent
+///   anything; they neither advance nor reset the count.
+/// - a value out of range, bus-off, the plant reporting `locked` while active, or a control
+///   law failure → that fault;
+///   every one of them: safe_hold (latched), no more commands (the plant's valves lock).
+/// - frames rejected for a bad CRC or counter are counted and reported, not latched: their data
+///   is treated as missing, so a persistent corruption ends in sensor_timeout.
+/// - the plant not appearing within `plant_wait_timeout_s` → heartbeat_timeout.
+///
+/// on_tick(): O(1), no allocation, no OS call.
+#include <cstdint>
+
+#include "firmware/app/controller_io.hpp"
+#include "firmware/app/controller_log.hpp"
+#include "firmware/config/dig_configuration.hpp"
+
+namespace excavator::app {
+
+/// What one tick asks the loop to do.
+struct TickActions {
+  bool send_command = false;
+  model::CylinderForces command_N = model::CylinderForces::Zero();
+  bool send_status = false;
+  /// True on a sample tick whose command was sent (the deadline bookkeeping needs it).
+  bool sample_tick = false;
+};
+
+class DigControllerApp {
+ public:
+  /// Keeps references to `task` and `log`; both must outlive the app.
+  DigControllerApp(control::DigTask& task, ControllerLog& log, const config::TimingConfig& timing,
+                   const config::RuntimeConfig& runtime, const model::JointLimits& joint_limits);
+
+  /// Leaves boot: the firmware is initialised and now waits for the plant.
+  void start();
+
+  /// Runs tick `tick` (consecutive, counted from start()) with this tick's snapshot. `now_ns`
+  /// is only recorded in the log. `catching_up`: the loop runs this tick late, right after
+  /// the previous one (see the watchdog rule above).
+  TickActions on_tick(std::uint64_t tick, const SensorSnapshot& sensors, std::int64_t now_ns,
+                      bool catching_up = false);
+
+  /// Called by the loop once the command of a sample tick is on the bus.
+  void on_command_sent(std::int64_t now_ns);
+
+  ControllerState state() const { return state_; }
+  FaultCode fault() const { return fault_; }
+  /// The reported fault: the latched one, else the latest frame rejection reason.
+  FaultCode reported_fault() const { return fault_ != FaultCode::none ? fault_ : last_rejection_; }
+  /// True when the loop should end: the end pose has been held, or safe hold has been
+  /// reported for long enough to be seen on the bus.
+  bool finished() const { return finished_; }
+  /// Tick at which the fault was latched (valid when fault() != none).
+  std::uint64_t fault_tick() const { return fault_tick_; }
+  /// The last tick with a complete sensor set (valid once one arrived).
+  std::uint64_t last_complete_tick() const { return last_complete_tick_; }
+  /// Tick at which the hold (task tick 0) began.
+  std::uint64_t hold_start_tick() const { return origin_tick_; }
+  ControllerStatusReport status(std::uint64_t cycle_overruns) const;
+
+ private:
+  void latch(FaultCode fault, std::uint64_t tick);
+  void enter(ControllerState state);
+
+  control::DigTask& task_;
+  ControllerLog& log_;
+  int per_sample_;
+  int sensor_timeout_ticks_;
+  int hold_after_samples_;
+  std::uint64_t plant_wait_ticks_;
+  std::uint64_t status_period_ticks_;
+  model::JointLimits plausible_;
+  ControllerState state_ = ControllerState::boot;
+  FaultCode fault_ = FaultCode::none;
+  FaultCode last_rejection_ = FaultCode::none;
+  std::uint64_t start_tick_ = 0;
+  bool started_clock_ = false;
+  std::uint64_t origin_tick_ = 0;
+  std::uint64_t fault_tick_ = 0;
+  std::uint64_t last_complete_tick_ = 0;
+  std::uint64_t last_status_tick_ = 0;
+  bool status_due_ = true;
+  int missing_ticks_ = 0;
+  int done_samples_ = 0;
+  bool finished_ = false;
+  std::uint32_t rejected_ = 0;
+  std::uint32_t lost_ = 0;
+  ControllerSampleRecord pending_;
+  bool pending_valid_ = false;
+};
+
+}  // namespace excavator::app

@@ -1,0 +1,174 @@
+// excavator-controller: the digging-controller firmware as a Linux process on a CAN bus.
+//
+// This is the board-support entry point: it is the only code of the controller that talks to
+// the OS (configuration file, SocketCAN, clock, memory locking, log files). Everything between
+// "the loop starts" and "the loop ends" is the OS-free firmware (firmware/app, firmware/control)
+// behind the HAL interfaces, with no heap allocation: the process counts its own allocations
+// over the loop and reports them.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <vector>
+
+#include "firmware/app/control_loop.hpp"
+#include "firmware/app/dig_controller_app.hpp"
+#include "hal/link/controller_link.hpp"
+#include "hal/os/monotonic_clock.hpp"
+#include "hal/os/realtime_process.hpp"
+#include "tools/common/allocation_counter.hpp"
+#include "tools/common/command_line.hpp"
+#include "tools/common/config_file.hpp"
+#include "tools/common/dig_report.hpp"
+#include "tools/hil/hil_support.hpp"
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: excavator-controller [--can IFACE] [--mode realtime|lockstep]
+                            [--scenario homogeneous|bilayered|free] [--config FILE]
+                            [--reduced-model] [--out DIR] [--fifo-priority N] [--quiet]
+
+The digging controller on a SocketCAN bus: reads the joint encoders and the bucket force
+sensor (hal/excavator.dbc), runs the computed-torque + PD position-force law every 0.01 s
+sample and sends the cylinder force set-points. State machine boot -> wait_for_plant -> hold
+-> dig -> done; any fault -> safe_hold (commands stop; docs/RUNTIME.md).
+
+options:
+  --can IFACE         CAN interface (default vcan0); without kernel CAN, run under tools/vcan-sandbox
+  --mode MODE         realtime (default): own 1 kHz clock (clock_nanosleep, absolute deadlines);
+                      lockstep: one SYNC frame per subinterval, waits for the plant's answer
+  --scenario NAME     the plan's scenario (homogeneous, bilayered, free); must match the plant's
+  --config FILE       TOML overlaid on the built-in config/default.toml
+  --reduced-model     controller model without Coriolis/centripetal terms
+  --out DIR           write DIR/controller_samples.csv and DIR/controller.json
+  --fifo-priority N   request SCHED_FIFO priority N (1..99); refused -> warning, not failure
+  --quiet             print nothing but warnings and errors
+  --help              this text
+
+exit codes: 0 dig done; 2 bad option or configuration; 3 the dig ended in safe hold (a fault);
+            4 output not written; 5 the CAN interface cannot be opened.
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace excavator;
+  try {
+    const tools::CommandLine cli(argc, argv, {"can", "mode", "scenario", "config", "out", "fifo-priority"},
+                                 {"reduced-model", "quiet", "help"});
+    if (cli.flag("help")) {
+      std::cout << kUsage;
+      return 0;
+    }
+    if (!cli.positional().empty()) throw tools::UsageError("unexpected argument '" + cli.positional().front() + "'");
+    const std::string mode_name = cli.value_or("mode", "realtime");
+    if (mode_name != "realtime" && mode_name != "lockstep") {
+      throw tools::UsageError("--mode must be realtime or lockstep (got '" + mode_name + "')");
+    }
+    config::Scenario scenario = config::Scenario::homogeneous;
+    const std::string scenario_name = cli.value_or("scenario", "homogeneous");
+    if (!config::parse_scenario(scenario_name.c_str(), scenario)) {
+      throw tools::UsageError("--scenario must be homogeneous, bilayered or free (got '" + scenario_name + "')");
+    }
+    int fifo_priority = 0;
+    if (const auto p = cli.number("fifo-priority")) {
+      if (*p < 1 || *p > 99 || *p != static_cast<int>(*p)) throw tools::UsageError("--fifo-priority must be 1..99");
+      fifo_priority = static_cast<int>(*p);
+    }
+    std::optional<std::filesystem::path> config_file;
+    if (const auto c = cli.value("config")) config_file = *c;
+    config::DigConfiguration cfg = tools::load_dig_configuration(config_file);
+    if (cli.flag("reduced-model")) cfg.controller.reduced_model = true;
+    const bool quiet = cli.flag("quiet");
+
+    // --- initialisation: everything that allocates happens here -------------------------
+    auto plan = std::make_unique<control::DesiredTrajectory>();
+    const control::TrajectoryBuild build = control::build_desired_trajectory(
+        cfg.nominal, cfg.trajectory, config::expected_soil(cfg, scenario), cfg.timing.sample_period_s, *plan);
+    if (build.status != control::TrajectoryStatus::ok) {
+      std::cerr << "excavator-controller: cannot plan the stroke: " << control::to_string(build.status) << " at sample "
+                << build.failed_sample << '\n';
+      return 2;
+    }
+    control::ControllerSettings settings;
+    if (!config::controller_settings(cfg.controller, settings)) {
+      std::cerr << "excavator-controller: invalid controller transient specification\n";
+      return 2;
+    }
+    const control::DiggingController controller(cfg.nominal, settings);
+    const int per_sample = cfg.timing.subintervals_per_sample();
+    control::DigTask task(controller, *plan, per_sample, cfg.timing.subinterval_s, cfg.timing.hold_before_dig_samples);
+    const std::size_t samples = plan->samples() + static_cast<std::size_t>(cfg.timing.hold_before_dig_samples) +
+                                static_cast<std::size_t>(cfg.timing.hold_after_dig_samples) + 16;
+    std::vector<app::ControllerSampleRecord> log_storage(samples);
+    app::ControllerLog log(log_storage);
+    app::DigControllerApp dig(task, log, cfg.timing, cfg.runtime, cfg.nominal.joint_limits);
+
+    const std::string iface = cli.value_or("can", "vcan0");
+    std::unique_ptr<hal::can::SocketCanBus> bus = tools::open_bus(iface, hal::link::kControllerListensTo);
+    hal::os::MonotonicClock clock;
+    hal::link::ControllerLink link(*bus, clock);
+    app::LoopStatistics stats;
+    app::LoopSettings loop;
+    loop.mode = mode_name == "lockstep" ? app::LoopMode::lockstep : app::LoopMode::realtime;
+    loop.subinterval_ns = static_cast<std::int64_t>(std::llround(cfg.timing.subinterval_s * 1e9));
+    loop.subintervals_per_sample = per_sample;
+    loop.lockstep_reply_timeout_ns = static_cast<std::int64_t>(std::llround(cfg.runtime.lockstep_reply_timeout_s * 1e9));
+    // Safety net: waiting for the plant, the hold, the plan, the hold after it, and as much again.
+    loop.max_ticks = 2 * (static_cast<std::uint64_t>(samples) * static_cast<std::uint64_t>(per_sample) +
+                          static_cast<std::uint64_t>(std::llround(cfg.runtime.plant_wait_timeout_s / cfg.timing.subinterval_s)));
+
+    const hal::os::RealtimeSetupReport rt = hal::os::prepare_realtime_process(fifo_priority);
+    if (!rt.warnings.empty()) std::cerr << "excavator-controller: warning: " << rt.warnings;
+    tools::install_stop_signals();
+
+    // --- the loop: no allocation from here to its end ------------------------------------
+    dig.start();
+    const std::uint64_t allocations_before = tools::heap_allocations();
+    const std::uint64_t ticks = app::run_control_loop(loop, clock, link, dig, stats);
+    const std::uint64_t allocations_after = tools::heap_allocations();
+
+    const bool done = dig.state() == app::ControllerState::done && dig.finished();
+    if (!quiet) {
+      std::cout << "excavator-controller: " << ticks << " ticks, state " << app::to_string(dig.state()) << ", fault "
+                << app::to_string(dig.fault()) << ", rejected frames " << link.rejections().total()
+                << ", heap allocations in loop " << (allocations_after - allocations_before) << '\n';
+    }
+    if (const auto out = cli.value("out")) {
+      std::filesystem::create_directories(*out);
+      tools::write_controller_log(std::filesystem::path(*out) / "controller_samples.csv", log.records());
+      const hal::link::RejectionCounters& rj = link.rejections();
+      std::ofstream json(std::filesystem::path(*out) / "controller.json");
+      json << "{\n  \"mode\": \"" << mode_name << "\",\n  \"scenario\": \"" << scenario_name
+           << "\",\n  \"state\": \"" << app::to_string(dig.state()) << "\",\n  \"fault\": \""
+           << app::to_string(dig.fault()) << "\",\n  \"fault_tick\": " << dig.fault_tick()
+           << ",\n  \"last_complete_sensor_tick\": " << dig.last_complete_tick()
+           << ",\n  \"hold_start_tick\": " << dig.hold_start_tick()
+           << ",\n  \"heap_allocations_in_loop\": " << (allocations_after - allocations_before)
+           << ",\n  \"allocations_counted\": " << (tools::heap_allocations_counted() ? "true" : "false")
+           << ",\n  \"memory_locked\": " << (rt.memory_locked ? "true" : "false")
+           << ",\n  \"fifo_scheduling\": " << (rt.fifo_scheduling ? "true" : "false")
+           << ",\n  \"log_dropped\": " << log.dropped() << ",\n  \"rejected_frames\": {\"bad_crc\": " << rj.bad_crc
+           << ", \"bad_counter\": " << rj.bad_counter << ", \"wrong_length\": " << rj.wrong_length
+           << ", \"out_of_range\": " << rj.out_of_range << ", \"foreign_id\": " << rj.foreign_id
+           << ", \"total\": " << rj.total() << "},\n  \"lost_frames\": " << rj.lost
+           << ",\n  \"frames_sent\": " << link.sends().sent << ",\n  \"frames_not_encodable\": "
+           << link.sends().unencodable << ",\n  \"frames_refused_by_bus\": " << link.sends().bus_refused
+           << ",\n  \"loop\": " << tools::loop_statistics_json(stats) << "\n}\n";
+      if (!json) throw std::runtime_error("cannot write controller.json in " + *out);
+    }
+    return done ? 0 : 3;
+  } catch (const tools::UsageError& e) {
+    std::cerr << "excavator-controller: " << e.what() << "\n(see excavator-controller --help)\n";
+    return 2;
+  } catch (const tools::ConfigError& e) {
+    std::cerr << "excavator-controller: configuration error: " << e.what() << '\n';
+    return 2;
+  } catch (const tools::BusUnavailable& e) {
+    std::cerr << "excavator-controller: " << e.what() << '\n';
+    return 5;
+  } catch (const std::exception& e) {
+    std::cerr << "excavator-controller: " << e.what() << '\n';
+    return 4;
+  }
+}

@@ -1,0 +1,101 @@
+// hal/can/linux/socket_can_bus.hpp: the CanBus over a Linux SocketCAN raw socket (Linux only).
+//
+// One PF_CAN/CAN_RAW socket bound to one interface (vcan0 in the HIL tests, can0 on the
+// machine), set up once in open():
+//   - CAN_RAW_FILTER: only the identifiers of the IdFilter, and only standard data frames
+//     (extended, remote and CAN FD frames never reach us);
+//   - CAN_RAW_ERR_FILTER: every error class, accounted in health() (bus-off, error-passive, …);
+//   - SO_TIMESTAMPNS: every frame carries the kernel's receive time (CLOCK_REALTIME, ns);
+//   - SO_RXQ_OVFL: frames the kernel dropped because our receive queue was full are counted;
+//   - CAN_RAW_LOOPBACK (on by default) so other sockets on this host, such as candump or a bus
+//     recorder, see what we send; CAN_RAW_RECV_OWN_MSGS off, so we do not read our own frames;
+//   - O_NONBLOCK: send() and receive() never wait.
+// All allocation happens in open(); send(), receive() and wait_readable() make one system call
+// each (receive() one per frame or error frame read) and allocate nothing. One thread at a time.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "hal/can/bus_health.hpp"
+#include "hal/can/can_bus.hpp"
+#include "hal/can/can_frame.hpp"
+#include "hal/can/id_filter.hpp"
+#include "hal/can/result.hpp"
+
+namespace hal::can {
+
+struct SocketCanOptions {
+  /// CAN_RAW_LOOPBACK: other sockets on this host see the frames this one sends.
+  bool loopback = true;
+  /// SO_RCVBUF in bytes (the kernel doubles it and enforces a minimum); 0 keeps the default.
+  int receive_buffer_bytes = 0;
+};
+
+struct SocketCanOpenError {
+  enum class Code : std::uint8_t {
+    invalid_interface_name,  ///< empty or longer than 15 characters
+    no_can_support,          ///< EAFNOSUPPORT: the kernel has no CAN at all
+    no_raw_can_support,      ///< EPROTONOSUPPORT: CAN without the can-raw protocol
+    no_such_interface,       ///< no network interface of that name
+    not_a_can_interface,     ///< the interface exists but is not CAN (e.g. "lo")
+    interface_down,          ///< the interface exists but is not up
+    system_error,            ///< any other failing call; `os_error` and `message` say which
+  };
+  Code code = Code::system_error;
+  /// errno of the failing call, 0 when no call failed (a bad name).
+  int os_error = 0;
+  /// One line for the user: what failed, on which interface, and what to do about it.
+  std::string message;
+};
+
+/// Lower-case name of the code ("no_such_interface", …), for logs and test messages.
+[[nodiscard]] std::string_view to_string(SocketCanOpenError::Code code) noexcept;
+
+class SocketCanBus final : public CanBus {
+ public:
+  /// Opens and configures the socket (see the file comment) on `interface_name`. On failure
+  /// the message names the interface and the remedy (e.g. "run under tools/vcan-sandbox").
+  /// Allocates (error messages, the kernel filter list); the only place that does.
+  [[nodiscard]] static Result<SocketCanBus, SocketCanOpenError> open(std::string_view interface_name,
+                                                                     const IdFilter& filter,
+                                                                     const SocketCanOptions& options = {});
+
+  ~SocketCanBus() override;
+  SocketCanBus(SocketCanBus&& other) noexcept;
+  SocketCanBus& operator=(SocketCanBus&& other) noexcept;
+  SocketCanBus(const SocketCanBus&) = delete;
+  SocketCanBus& operator=(const SocketCanBus&) = delete;
+
+  /// One non-blocking send(2). tx_buffer_full on EAGAIN/ENOBUFS (queue full), interface_down
+  /// on ENETDOWN, bus_off while the controller last reported bus-off (nothing is written).
+  [[nodiscard]] SendStatus send(const CanFrame& frame) noexcept override;
+  /// Reads until a data frame or an empty queue; error frames read on the way are accounted.
+  [[nodiscard]] ReceiveStatus receive(CanFrame& frame) noexcept override;
+  /// ppoll(2) for POLLIN; a signal ends the wait early with `timeout`.
+  [[nodiscard]] WaitStatus wait_readable(std::int64_t timeout_ns) noexcept override;
+  [[nodiscard]] BusHealth health() const noexcept override { return health_; }
+
+  /// The socket, for a caller that polls several descriptors; still owned by this object.
+  [[nodiscard]] int native_handle() const noexcept { return fd_; }
+  [[nodiscard]] std::string_view interface_name() const noexcept { return {name_.data(), name_length_}; }
+
+ private:
+  SocketCanBus(int fd, std::string_view interface_name, const IdFilter& filter) noexcept;
+  void close_socket() noexcept;
+
+  int fd_ = -1;
+  std::array<char, kMaxInterfaceNameLength> name_{};
+  std::size_t name_length_ = 0;
+  /// Checked again in user space: the kernel filter list has a size limit (512), above which
+  /// open() lets every standard frame through.
+  IdFilter filter_;
+  BusHealth health_;
+  /// Last SO_RXQ_OVFL value: the kernel counts drops since the socket was opened, mod 2^32.
+  std::uint32_t kernel_drop_count_ = 0;
+};
+
+}  // namespace hal::can

@@ -1,0 +1,49 @@
+#pragma once
+/// The plant simulator's side of the bus: PlantIo on top of a hal::can::CanBus and the codec
+/// generated from hal/excavator.dbc. Same receive rules as the controller's link (every
+/// rejection counted by reason, foreign identifiers in the listened blocks included) and the
+/// same encode policy. No allocation after construction.
+#include <cstdint>
+
+#include "hal/can/can_bus.hpp"
+#include "hal/link/controller_link.hpp"
+#include "hal/link/receive_verdict.hpp"
+#include "hal/protocol/excavator_messages.hpp"
+#include "hal/protocol/message_receiver.hpp"
+#include "plant_sim/plant_io.hpp"
+
+namespace hal::link {
+
+class PlantLink final : public excavator::plant::PlantIo {
+ public:
+  PlantLink(can::CanBus& bus, excavator::app::LoopClock& clock);
+
+  void drain(excavator::plant::PlantInputs& out) override;
+  bool wait_for_input(std::int64_t deadline_ns) override;
+  void send_sensors(const excavator::plant::PlantSensors& sensors) override;
+  void send_status(const excavator::plant::PlantStatusReport& status) override;
+
+  const RejectionCounters& rejections() const { return rejections_; }
+  const SendCounters& sends() const { return sends_; }
+
+ private:
+  void accept(const can::CanFrame& frame, excavator::plant::PlantInputs& out);
+  template <typename Message>
+  void transmit(const Message& msg, std::uint8_t& counter);
+
+  can::CanBus& bus_;
+  excavator::app::LoopClock& clock_;
+  protocol::MessageReceiver<protocol::CylinderCommand> command_rx_{3, 0};
+  protocol::MessageReceiver<protocol::Sync> sync_rx_{3, 0};
+  protocol::MessageReceiver<protocol::ControllerStatus> status_rx_{15, 0};
+  std::uint64_t frames_seen_ = 0;
+  excavator::plant::PlantInputs sticky_;  // what persists between drains (controller status)
+  RejectionCounters rejections_;
+  SendCounters sends_;
+  std::uint8_t boom_arm_counter_ = 0;
+  std::uint8_t bucket_counter_ = 0;
+  std::uint8_t force_counter_ = 0;
+  std::uint8_t status_counter_ = 0;
+};
+
+}  // namespace hal::link

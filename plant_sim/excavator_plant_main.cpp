@@ -1,0 +1,159 @@
+// excavator-plant: the simulated hydraulic excavator and soil as a process on a CAN bus, the
+// peer of excavator-controller in the HIL runs (hal/excavator.dbc).
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <vector>
+
+#include "hal/link/plant_link.hpp"
+#include "hal/os/monotonic_clock.hpp"
+#include "hal/os/realtime_process.hpp"
+#include "plant_sim/plant_node.hpp"
+#include "tools/common/command_line.hpp"
+#include "tools/common/config_file.hpp"
+#include "tools/hil/hil_support.hpp"
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: excavator-plant [--can IFACE] [--mode realtime|lockstep]
+                       [--scenario homogeneous|bilayered|free] [--config FILE] [--out DIR]
+                       [--fifo-priority N] [--quiet]
+
+The "true" excavator and soil of the simulation runner (RK4 every 0.001 s subinterval) on a
+SocketCAN bus: publishes the joint encoders and the bucket force every subinterval, applies the
+controller's cylinder force set-points with zero-order hold. Its load-holding valves are closed
+until the first command and close again when commands stop (docs/RUNTIME.md).
+
+options:
+  --can IFACE         CAN interface (default vcan0); without kernel CAN, run under tools/vcan-sandbox
+  --mode MODE         realtime (default): own 1 kHz clock; lockstep: one subinterval per SYNC frame
+  --scenario NAME     the soil: homogeneous (default), bilayered, free (none)
+  --config FILE       TOML overlaid on the built-in config/default.toml ([plant.model] for mismatch)
+  --out DIR           write DIR/plant_steps.csv and DIR/plant.json
+  --fifo-priority N   request SCHED_FIFO priority N (1..99); refused -> warning, not failure
+  --quiet             print nothing but warnings and errors
+  --help              this text
+
+exit codes: 0 the controller finished its dig and the valves closed; 2 bad option or configuration;
+            3 the valves closed because commands stopped; 4 output not written;
+            5 the CAN interface cannot be opened; 6 stopped by a signal or the step limit.
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace excavator;
+  try {
+    const tools::CommandLine cli(argc, argv, {"can", "mode", "scenario", "config", "out", "fifo-priority"},
+                                 {"quiet", "help"});
+    if (cli.flag("help")) {
+      std::cout << kUsage;
+      return 0;
+    }
+    if (!cli.positional().empty()) throw tools::UsageError("unexpected argument '" + cli.positional().front() + "'");
+    const std::string mode_name = cli.value_or("mode", "realtime");
+    if (mode_name != "realtime" && mode_name != "lockstep") {
+      throw tools::UsageError("--mode must be realtime or lockstep (got '" + mode_name + "')");
+    }
+    config::Scenario scenario = config::Scenario::homogeneous;
+    const std::string scenario_name = cli.value_or("scenario", "homogeneous");
+    if (!config::parse_scenario(scenario_name.c_str(), scenario)) {
+      throw tools::UsageError("--scenario must be homogeneous, bilayered or free (got '" + scenario_name + "')");
+    }
+    int fifo_priority = 0;
+    if (const auto p = cli.number("fifo-priority")) {
+      if (*p < 1 || *p > 99 || *p != static_cast<int>(*p)) throw tools::UsageError("--fifo-priority must be 1..99");
+      fifo_priority = static_cast<int>(*p);
+    }
+    std::optional<std::filesystem::path> config_file;
+    if (const auto c = cli.value("config")) config_file = *c;
+    const config::DigConfiguration cfg = tools::load_dig_configuration(config_file);
+
+    // The machine starts where the plan starts, at rest, as in excavator-sim.
+    auto plan = std::make_unique<control::DesiredTrajectory>();
+    const control::TrajectoryBuild build = control::build_desired_trajectory(
+        cfg.nominal, cfg.trajectory, config::expected_soil(cfg, scenario), cfg.timing.sample_period_s, *plan);
+    if (build.status != control::TrajectoryStatus::ok) {
+      std::cerr << "excavator-plant: the configured stroke has no start pose: " << control::to_string(build.status)
+                << '\n';
+      return 2;
+    }
+    plant::ExcavatorPlant machine(cfg.plant, config::plant_soil(cfg.soil, scenario), cfg.timing.subinterval_s,
+                                  plan->at(0).theta_rad);
+
+    const double subinterval_s = cfg.timing.subinterval_s;
+    plant::PlantNodeSettings settings;
+    settings.mode = mode_name == "lockstep" ? plant::PlantMode::lockstep : plant::PlantMode::realtime;
+    settings.subinterval_ns = static_cast<std::int64_t>(std::llround(subinterval_s * 1e9));
+    settings.command_timeout_subintervals = cfg.runtime.command_timeout_subintervals;
+    settings.lockstep_command_timeout_ns =
+        static_cast<std::int64_t>(std::llround(cfg.runtime.lockstep_command_timeout_s * 1e9));
+    settings.status_period_subintervals = static_cast<int>(std::llround(cfg.runtime.status_period_s / subinterval_s));
+    settings.exit_after_lock_ns = static_cast<std::int64_t>(std::llround(3.0 * cfg.runtime.status_period_s * 1e9));
+    const std::uint64_t stroke_steps =
+        (plan->samples() + static_cast<std::size_t>(cfg.timing.hold_before_dig_samples + cfg.timing.hold_after_dig_samples)) *
+        static_cast<std::size_t>(cfg.timing.subintervals_per_sample());
+    // Real time also runs while the controller starts up: allow for its whole wait.
+    settings.max_steps = 2 * stroke_steps + static_cast<std::uint64_t>(std::llround(cfg.runtime.plant_wait_timeout_s / subinterval_s));
+    std::vector<plant::PlantStepRecord> log_storage(settings.max_steps + 2);
+    plant::PlantLog log(log_storage);
+
+    const std::string iface = cli.value_or("can", "vcan0");
+    std::unique_ptr<hal::can::SocketCanBus> bus = tools::open_bus(iface, hal::link::kPlantListensTo);
+    hal::os::MonotonicClock clock;
+    hal::link::PlantLink link(*bus, clock);
+    plant::PlantNode node(machine, link, log, clock, settings);
+
+    const hal::os::RealtimeSetupReport rt = hal::os::prepare_realtime_process(fifo_priority);
+    if (!rt.warnings.empty()) std::cerr << "excavator-plant: warning: " << rt.warnings;
+    tools::install_stop_signals();
+
+    const plant::PlantRunReport report = node.run(&tools::g_stop_requested);
+
+    if (!cli.flag("quiet")) {
+      std::cout << "excavator-plant: " << machine.steps() << " subintervals, ended " << plant::to_string(report.exit)
+                << ", valves closed at subinterval " << report.lock_step << " ("
+                << (report.lock_step - report.last_command_step) << " after the last command), rejected frames "
+                << link.rejections().total() << '\n';
+    }
+    if (const auto out = cli.value("out")) {
+      std::filesystem::create_directories(*out);
+      tools::write_plant_log(std::filesystem::path(*out) / "plant_steps.csv", log.records());
+      const hal::link::RejectionCounters& rj = link.rejections();
+      std::ofstream json(std::filesystem::path(*out) / "plant.json");
+      json << "{\n  \"mode\": \"" << mode_name << "\",\n  \"scenario\": \"" << scenario_name << "\",\n  \"exit\": \""
+           << plant::to_string(report.exit) << "\",\n  \"lock_reason\": \"" << app::to_string(report.lock_reason)
+           << "\",\n  \"lock_step\": " << report.lock_step << ",\n  \"last_command_step\": " << report.last_command_step
+           << ",\n  \"subintervals_from_last_command_to_lock\": " << (report.lock_step - report.last_command_step)
+           << ",\n  \"ms_from_last_command_to_lock\": "
+           << static_cast<double>(report.lock_ns - report.last_command_ns) / 1e6 << ",\n  \"steps\": " << machine.steps()
+           << ",\n  \"duplicate_syncs\": " << report.duplicate_syncs << ",\n  \"skipped_syncs\": " << report.skipped_syncs
+           << ",\n  \"end_stop_hits\": " << machine.end_stop_hits() << ",\n  \"log_dropped\": " << log.dropped()
+           << ",\n  \"rejected_frames\": {\"bad_crc\": " << rj.bad_crc << ", \"bad_counter\": " << rj.bad_counter
+           << ", \"wrong_length\": " << rj.wrong_length << ", \"out_of_range\": " << rj.out_of_range
+           << ", \"foreign_id\": " << rj.foreign_id << ", \"total\": " << rj.total() << "},\n  \"lost_frames\": " << rj.lost
+           << ",\n  \"frames_sent\": " << link.sends().sent << ",\n  \"frames_not_encodable\": " << link.sends().unencodable
+           << ",\n  \"loop\": " << tools::loop_statistics_json(report.loop) << "\n}\n";
+      if (!json) throw std::runtime_error("cannot write plant.json in " + *out);
+    }
+    switch (report.exit) {
+      case plant::PlantExit::dig_complete: return 0;
+      case plant::PlantExit::command_loss: return 3;
+      default: return 6;
+    }
+  } catch (const tools::UsageError& e) {
+    std::cerr << "excavator-plant: " << e.what() << "\n(see excavator-plant --help)\n";
+    return 2;
+  } catch (const tools::ConfigError& e) {
+    std::cerr << "excavator-plant: configuration error: " << e.what() << '\n';
+    return 2;
+  } catch (const tools::BusUnavailable& e) {
+    std::cerr << "excavator-plant: " << e.what() << '\n';
+    return 5;
+  } catch (const std::exception& e) {
+    std::cerr << "excavator-plant: " << e.what() << '\n';
+    return 4;
+  }
+}

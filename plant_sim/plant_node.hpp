@@ -1,0 +1,90 @@
+#pragma once
+/// The plant-simulator process's behaviour on the bus: the ExcavatorPlant stepped in real time
+/// (its own clock, 1 kHz) or in lockstep (exactly one subinterval per SYNC frame), commands
+/// applied with zero-order hold, sensors published every subinterval, and the load-holding
+/// valves closed when commands stop (docs/RUNTIME.md).
+///
+/// - Starts with the valves closed (PlantState::boot); the first accepted command opens them
+///   (running).
+/// - Locks (PlantState::locked, status sent at once) when no command arrived for
+///   runtime.command_timeout_subintervals of its subintervals, when in lockstep nothing arrived
+///   for runtime.lockstep_command_timeout_s of wall time, or at once when the controller reports
+///   safe_hold. A lock is latched until the process restarts, like a machine whose valves need
+///   an operator reset.
+/// - Ends after it has been locked for `exit_after_lock_ns`, or on request.
+///
+/// No allocation in the loop; all I/O through PlantIo and app::LoopClock.
+#include <csignal>
+#include <cstdint>
+
+#include "firmware/app/controller_io.hpp"
+#include "firmware/app/loop_statistics.hpp"
+#include "plant_sim/plant_io.hpp"
+#include "plant_sim/plant_log.hpp"
+
+namespace excavator::plant {
+
+enum class PlantMode { realtime, lockstep };
+
+struct PlantNodeSettings {
+  PlantMode mode = PlantMode::realtime;
+  std::int64_t subinterval_ns = 0;
+  int command_timeout_subintervals = 0;
+  std::int64_t lockstep_command_timeout_ns = 0;
+  int status_period_subintervals = 0;
+  std::int64_t exit_after_lock_ns = 0;
+  std::uint64_t max_steps = 0;  ///< safety net: the plant stops after this many subintervals
+};
+
+enum class PlantExit {
+  dig_complete,   ///< locked after the controller's last status said done
+  command_loss,   ///< locked because commands stopped (or the controller reported safe_hold)
+  max_steps,
+  stopped,        ///< asked to stop (signal)
+};
+
+const char* to_string(PlantExit exit);
+
+struct PlantRunReport {
+  PlantExit exit = PlantExit::stopped;
+  app::FaultCode lock_reason = app::FaultCode::none;
+  std::uint64_t lock_step = 0;                 ///< subinterval at which the valves closed
+  std::uint64_t last_command_step = 0;         ///< subinterval of the last accepted command
+  std::int64_t last_command_ns = 0;            ///< and its time on the loop clock
+  std::int64_t lock_ns = 0;                    ///< time of the lock on the loop clock
+  std::uint64_t duplicate_syncs = 0;
+  std::uint64_t skipped_syncs = 0;             ///< SYNC ticks that jumped ahead (steps caught up)
+  app::LoopStatistics loop;
+  PlantInputs last_inputs;
+};
+
+class PlantNode {
+ public:
+  PlantNode(ExcavatorPlant& plant, PlantIo& io, PlantLog& log, app::LoopClock& clock,
+            const PlantNodeSettings& settings);
+
+  /// Runs until the plant has been locked long enough, max_steps, or *stop becomes non-zero.
+  PlantRunReport run(const volatile std::sig_atomic_t* stop);
+
+ private:
+  void handle(const PlantInputs& in, std::int64_t now_ns);
+  void lock(app::FaultCode reason, std::int64_t now_ns);
+  void publish(std::int64_t now_ns, bool log_it);
+  void maybe_send_status(bool force);
+  bool should_exit(std::int64_t now_ns) const;
+  PlantRunReport run_realtime(const volatile std::sig_atomic_t* stop);
+  PlantRunReport run_lockstep(const volatile std::sig_atomic_t* stop);
+
+  ExcavatorPlant& plant_;
+  PlantIo& io_;
+  PlantLog& log_;
+  app::LoopClock& clock_;
+  PlantNodeSettings settings_;
+  app::PlantState state_ = app::PlantState::boot;
+  bool status_due_ = true;
+  std::uint64_t last_status_step_ = 0;
+  bool ever_commanded_ = false;
+  PlantRunReport report_;
+};
+
+}  // namespace excavator::plant
