@@ -9,6 +9,7 @@
 
 #include "hal/link/plant_link.hpp"
 #include "hal/os/monotonic_clock.hpp"
+#include "hal/os/periodic_timer.hpp"
 #include "hal/os/realtime_process.hpp"
 #include "plant_sim/plant_node.hpp"
 #include "tools/common/command_line.hpp"
@@ -104,7 +105,8 @@ int main(int argc, char** argv) {
     std::unique_ptr<hal::can::SocketCanBus> bus = tools::open_bus(iface, hal::link::kPlantListensTo);
     hal::os::MonotonicClock clock;
     hal::link::PlantLink link(*bus, clock);
-    plant::PlantNode node(machine, link, log, clock, settings);
+    hal::os::PeriodicTimer ticker;
+    plant::PlantNode node(machine, link, log, clock, ticker, settings);
 
     const hal::os::RealtimeSetupReport rt = hal::os::prepare_realtime_process(fifo_priority);
     if (!rt.warnings.empty()) std::cerr << "excavator-plant: warning: " << rt.warnings;

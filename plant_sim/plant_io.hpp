@@ -31,6 +31,20 @@ struct PlantStatusReport {
   std::uint64_t cycle_overruns = 0;
 };
 
+/// The plant's real-time pacing: a periodic timer (timerfd on Linux) that says how many periods
+/// have elapsed, so that one system call both waits and tells how late the plant is.
+class PlantTicker {
+ public:
+  virtual ~PlantTicker() = default;
+  /// Starts the period now; the first wait_next() returns one period later.
+  virtual void start(std::int64_t period_ns) = 0;
+  /// Blocks until the next period boundary; returns how many boundaries passed since the last
+  /// return (1 on schedule, more after a stall: the missed subintervals are then caught up).
+  virtual std::uint64_t wait_next() = 0;
+  /// The monotonic time of the first boundary (for the log's timestamps).
+  virtual std::int64_t origin_ns() const = 0;
+};
+
 class PlantIo {
  public:
   virtual ~PlantIo() = default;
@@ -38,7 +52,12 @@ class PlantIo {
   virtual void drain(PlantInputs& out) = 0;
   /// Blocks until a frame has arrived or `deadline_ns` has passed (lockstep); true if one did.
   virtual bool wait_for_input(std::int64_t deadline_ns) = 0;
-  virtual void send_sensors(const PlantSensors& sensors) = 0;
+  /// Queues the sensor frames of subinterval `subinterval`; they go out at the next flush().
+  /// All frames of one subinterval carry the same alive counter, subinterval mod 16, so that
+  /// the receiver can tell which readings belong together (docs/PROTOCOL.md).
+  virtual void send_sensors(const PlantSensors& sensors, std::uint64_t subinterval) = 0;
+  /// Puts every queued frame on the bus (one bus call where the backend can).
+  virtual void flush() = 0;
   virtual void send_status(const PlantStatusReport& status) = 0;
 };
 

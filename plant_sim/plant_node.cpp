@@ -16,9 +16,9 @@ const char* to_string(PlantExit exit) {
   return "unknown";
 }
 
-PlantNode::PlantNode(ExcavatorPlant& plant, PlantIo& io, PlantLog& log, app::LoopClock& clock,
+PlantNode::PlantNode(ExcavatorPlant& plant, PlantIo& io, PlantLog& log, app::LoopClock& clock, PlantTicker& ticker,
                      const PlantNodeSettings& settings)
-    : plant_(plant), io_(io), log_(log), clock_(clock), settings_(settings) {
+    : plant_(plant), io_(io), log_(log), clock_(clock), ticker_(ticker), settings_(settings) {
   plant_.lock();  // the valves are closed until the first command opens them
   if (settings_.status_period_subintervals < 1) settings_.status_period_subintervals = 1;
 }
@@ -52,7 +52,7 @@ void PlantNode::handle(const PlantInputs& in, std::int64_t now_ns) {
 }
 
 void PlantNode::publish(std::int64_t now_ns, bool log_it) {
-  io_.send_sensors(plant_.sensors());
+  io_.send_sensors(plant_.sensors(), plant_.steps());
   if (log_it) log_.append(plant_, now_ns);
 }
 
@@ -81,51 +81,61 @@ PlantRunReport PlantNode::run(const volatile std::sig_atomic_t* stop) {
   return report_;
 }
 
+// Both loops read the clock once per pass and make one receive and one send call per tick
+// (or per lockstep burst): where a system call is expensive (user-mode Linux: ~0.1 ms each)
+// that is what keeps 1 kHz possible.
 PlantRunReport PlantNode::run_realtime(const volatile std::sig_atomic_t* stop) {
+  // Per subinterval: one timer wait, one receive and one send call, no clock read (the timer
+  // says how late we are); the log's times are the subintervals' scheduled times.
   const std::int64_t dt = settings_.subinterval_ns;
   PlantInputs in;
-  std::int64_t now = clock_.now_ns();
-  publish(now, true);
+  ticker_.start(dt);
+  publish(ticker_.origin_ns() - dt, true);
+  io_.flush();
   maybe_send_status(true);
-  const std::int64_t origin = now + dt;
-  for (std::uint64_t k = 0;; ++k) {
+  for (;;) {
     if (*stop != 0) return report_.exit = PlantExit::stopped, report_;
     if (plant_.steps() >= settings_.max_steps) return report_.exit = PlantExit::max_steps, report_;
-    const std::int64_t scheduled = origin + static_cast<std::int64_t>(k) * dt;
-    clock_.sleep_until(scheduled);
-    const std::int64_t start = clock_.now_ns();
-    if (start - scheduled > dt) {
-      ++report_.loop.subinterval_overruns;
-      clock_.yield();
-    }
+    const std::uint64_t periods = ticker_.wait_next();
+    if (periods > 1) report_.loop.subinterval_overruns += periods - 1;
     io_.drain(in);
-    handle(in, start);
-    if (state_ == app::PlantState::running &&
-        plant_.steps() - report_.last_command_step >= static_cast<std::uint64_t>(settings_.command_timeout_subintervals)) {
-      lock(app::FaultCode::command_timeout, start);
+    for (std::uint64_t p = 0; p < periods && plant_.steps() < settings_.max_steps; ++p) {
+      const std::int64_t scheduled = ticker_.origin_ns() + static_cast<std::int64_t>(plant_.steps()) * dt;
+      handle(in, scheduled);
+      // Steps caught up back to back after a stall do not count towards the command
+      // timeout: no time passed between them, so the controller (stalled by the same
+      // hiccup) could not have sent anything.
+      if (in.command_received) {
+        quiet_subintervals_ = 0;
+      } else if (p + 1 == periods) {
+        ++quiet_subintervals_;
+      }
+      in.command_received = false;  // a command is applied once, at the first step after it
+      if (state_ == app::PlantState::running && quiet_subintervals_ >= settings_.command_timeout_subintervals) {
+        lock(app::FaultCode::command_timeout, scheduled);
+      }
+      plant_.step();
+      publish(scheduled, true);
+      ++report_.loop.ticks;
     }
-    plant_.step();
-    publish(clock_.now_ns(), true);
+    io_.flush();
     maybe_send_status(false);
-    const std::int64_t end = clock_.now_ns();
-    report_.loop.wakeup_latency_us.record(static_cast<double>(start - scheduled) / kNsPerUs);
-    report_.loop.compute_us.record(static_cast<double>(end - start) / kNsPerUs);
-    ++report_.loop.ticks;
-    if (should_exit(end)) return report_.exit = PlantExit::command_loss, report_;
+    const std::int64_t now = ticker_.origin_ns() + static_cast<std::int64_t>(plant_.steps()) * dt;
+    if (should_exit(now)) return report_.exit = PlantExit::command_loss, report_;
   }
 }
 
 PlantRunReport PlantNode::run_lockstep(const volatile std::sig_atomic_t* stop) {
   PlantInputs in;
-  std::int64_t last_input_ns = clock_.now_ns();
+  std::int64_t now = clock_.now_ns();
+  std::int64_t last_input_ns = now;
   bool published_initial = false;
   maybe_send_status(true);
   for (;;) {
     if (*stop != 0) return report_.exit = PlantExit::stopped, report_;
     if (plant_.steps() >= settings_.max_steps) return report_.exit = PlantExit::max_steps, report_;
-    const std::int64_t waited_from = clock_.now_ns();
-    const bool got = io_.wait_for_input(waited_from + settings_.lockstep_command_timeout_ns);
-    const std::int64_t now = clock_.now_ns();
+    const bool got = io_.wait_for_input(now + settings_.lockstep_command_timeout_ns);
+    now = clock_.now_ns();
     io_.drain(in);
     if (got) last_input_ns = now;
     handle(in, now);
@@ -133,14 +143,20 @@ PlantRunReport PlantNode::run_lockstep(const volatile std::sig_atomic_t* stop) {
       const std::uint64_t wanted = in.last_sync_tick;
       const std::uint64_t have = plant_.steps();
       if (wanted == 0 && have == 0) {
-        // SYNC(0) asks for the initial state; answered as often as asked, until the first step.
+        // SYNC(0) asks for the initial state. Answered once: a repeated SYNC(0) (a controller
+        // that started before us and asks again) finds its answer already queued.
         // The status goes first, so that the controller has it when the sensor set completes.
-        maybe_send_status(true);
-        publish(clock_.now_ns(), !published_initial);
-        published_initial = true;
+        if (!published_initial) {
+          maybe_send_status(true);
+          publish(now, true);
+          published_initial = true;
+        } else {
+          ++report_.duplicate_syncs;
+        }
       } else if (wanted > have) {
         // A pipelined controller sends a sample period's SYNCs at once: several may be read
-        // together. Ticks beyond those received were lost on the way and are caught up.
+        // together, and are answered together. Ticks beyond those received were lost on the
+        // way and are caught up.
         const std::uint64_t received = static_cast<std::uint64_t>(in.syncs_received);
         if (wanted - have > received) report_.skipped_syncs += wanted - have - received;
         while (plant_.steps() < wanted) {
@@ -150,20 +166,20 @@ PlantRunReport PlantNode::run_lockstep(const volatile std::sig_atomic_t* stop) {
             lock(app::FaultCode::command_timeout, now);
           }
           plant_.step();
-          publish(clock_.now_ns(), true);
+          publish(now, true);
         }
-        ++report_.loop.ticks;
-        report_.loop.compute_us.record(static_cast<double>(clock_.now_ns() - now) / kNsPerUs);
+        report_.loop.ticks += wanted - have;
       } else {
         ++report_.duplicate_syncs;
       }
+      io_.flush();
     }
     if (state_ != app::PlantState::locked && now - last_input_ns >= settings_.lockstep_command_timeout_ns &&
         (state_ == app::PlantState::running || ever_commanded_)) {
       lock(app::FaultCode::command_timeout, now);
     }
     maybe_send_status(false);
-    if (should_exit(clock_.now_ns())) return report_.exit = PlantExit::command_loss, report_;
+    if (should_exit(now)) return report_.exit = PlantExit::command_loss, report_;
   }
 }
 

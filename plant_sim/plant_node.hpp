@@ -7,7 +7,8 @@
 /// - Starts with the valves closed (PlantState::boot); the first accepted command opens them
 ///   (running).
 /// - Locks (PlantState::locked, status sent at once) when no command arrived for
-///   runtime.command_timeout_subintervals of its subintervals, when in lockstep nothing arrived
+///   runtime.command_timeout_subintervals of its subintervals (in real time: of its
+///   on-schedule subintervals; steps caught up back to back after a stall do not count), when in lockstep nothing arrived
 ///   for runtime.lockstep_command_timeout_s of wall time, or at once when the controller reports
 ///   safe_hold. A lock is latched until the process restarts, like a machine whose valves need
 ///   an operator reset.
@@ -60,7 +61,8 @@ struct PlantRunReport {
 
 class PlantNode {
  public:
-  PlantNode(ExcavatorPlant& plant, PlantIo& io, PlantLog& log, app::LoopClock& clock,
+  /// `ticker` paces the real-time mode (unused in lockstep).
+  PlantNode(ExcavatorPlant& plant, PlantIo& io, PlantLog& log, app::LoopClock& clock, PlantTicker& ticker,
             const PlantNodeSettings& settings);
 
   /// Runs until the plant has been locked long enough, max_steps, or *stop becomes non-zero.
@@ -79,11 +81,13 @@ class PlantNode {
   PlantIo& io_;
   PlantLog& log_;
   app::LoopClock& clock_;
+  PlantTicker& ticker_;
   PlantNodeSettings settings_;
   app::PlantState state_ = app::PlantState::boot;
   bool status_due_ = true;
   std::uint64_t last_status_step_ = 0;
   bool ever_commanded_ = false;
+  int quiet_subintervals_ = 0;  // real time: on-schedule subintervals since the last command
   PlantRunReport report_;
 };
 

@@ -50,3 +50,7 @@ excavator_target_defaults(excavator-plant)
 add_executable(excavator-hil-report hil/excavator_hil_report.cpp)
 target_link_libraries(excavator-hil-report PRIVATE excavator_hil_support excavator_config_file)
 excavator_target_defaults(excavator-hil-report)
+
+add_executable(excavator-bus-recorder bus_recorder/main.cpp)
+target_link_libraries(excavator-bus-recorder PRIVATE excavator_hil_support excavator_hal_os)
+excavator_target_defaults(excavator-bus-recorder)

@@ -31,14 +31,17 @@ std::uint64_t run_realtime(const LoopSettings& s, LoopClock& clock, ControllerIo
     io.read_sensors(sensors);
     const TickActions actions = app.on_tick(tick, sensors, start_ns, catching_up);
     send_actions(actions, io, app, stats.subinterval_overruns);
-    const std::int64_t end_ns = clock.now_ns();
+    stats.wakeup_latency_us.record(static_cast<double>(late_ns) / kNsPerUs);
+    std::int64_t end_ns = start_ns;
     if (actions.sample_tick) {
+      // The clock is read again only where it tells something (a clock read is a system
+      // call on some targets): compute time and the deadline of the ticks that run the law.
+      end_ns = clock.now_ns();
       app.on_command_sent(end_ns);
       // The sample this command belongs to began at the tick's scheduled start.
       if (end_ns - scheduled_ns > sample_ns) ++stats.sample_deadline_misses;
+      stats.compute_us.record(static_cast<double>(end_ns - start_ns) / kNsPerUs);
     }
-    stats.wakeup_latency_us.record(static_cast<double>(late_ns) / kNsPerUs);
-    stats.compute_us.record(static_cast<double>(end_ns - start_ns) / kNsPerUs);
     ++stats.ticks;
     if (was_waiting && app.state() != ControllerState::wait_for_plant) {
       // The schedule of the stroke starts when the plant appears: whatever the start-up
@@ -56,7 +59,9 @@ std::uint64_t run_lockstep(const LoopSettings& s, LoopClock& clock, ControllerIo
   std::uint64_t tick = 0;             // loop ticks, including those spent waiting for the plant
   std::uint32_t plant_tick = 0;       // the plant subinterval whose sensors come next
   std::uint32_t requested_up_to = 0;  // highest SYNC tick sent
-  std::int64_t requested_ns = 0;
+  std::int64_t now_ns = clock.now_ns();
+  std::int64_t requested_ns = now_ns;
+  bool asked_initial = false;
   for (; tick < s.max_ticks && !app.finished(); ++tick) {
     const ControllerState state = app.state();
     const bool active = state == ControllerState::hold || state == ControllerState::dig ||
@@ -65,40 +70,49 @@ std::uint64_t run_lockstep(const LoopSettings& s, LoopClock& clock, ControllerIo
     if (waiting) {
       // SYNC(0) asks for the initial state, again after each reply timeout until the plant
       // answers (it may start after us).
-      if (tick == 0 || clock.now_ns() - requested_ns >= s.lockstep_reply_timeout_ns) {
-        requested_ns = clock.now_ns();
-        io.send_sync(0);
+      if (!asked_initial || now_ns - requested_ns >= s.lockstep_reply_timeout_ns) {
+        requested_ns = now_ns;
+        io.send_syncs(0, 0);
+        asked_initial = true;
       }
-      requested_up_to = 0;
     } else if (active && plant_tick > requested_up_to) {
       // The command for the sample just computed is on the bus: ask for the whole next
       // sample period at once. The plant answers each SYNC in order, so the readings stay
-      // those of consecutive subintervals; only the round trip per sample remains.
-      requested_ns = clock.now_ns();
+      // those of consecutive subintervals; only one round trip per sample remains.
+      requested_ns = now_ns;
       const std::uint32_t last = plant_tick - plant_tick % per_sample + per_sample;
-      for (std::uint32_t k = requested_up_to + 1; k <= last; ++k) io.send_sync(k);
+      io.send_syncs(requested_up_to + 1, last);
       requested_up_to = last;
     }
     bool answered = false;
+    bool plant_moved_on = false;
     if (active || waiting) {
-      answered = io.read_next_sensor_set(sensors, clock.now_ns() + s.lockstep_reply_timeout_ns);
+      const SensorSetStatus set = io.read_next_sensor_set(sensors, now_ns + s.lockstep_reply_timeout_ns, plant_tick);
+      answered = set == SensorSetStatus::complete;
+      // A skipped set (one of its frames rejected) still means the plant produced that
+      // subinterval: the next tick reads the next one, so both sides stay in step.
+      plant_moved_on = set != SensorSetStatus::timeout;
     } else {
       io.read_sensors(sensors);
     }
-    const std::int64_t start_ns = clock.now_ns();
-    const TickActions actions = app.on_tick(tick, sensors, start_ns);
+    // One clock read per tick (a system call on some targets); a second one on sample ticks.
+    now_ns = clock.now_ns();
+    const TickActions actions = app.on_tick(tick, sensors, now_ns);
     send_actions(actions, io, app, 0);
-    const std::int64_t end_ns = clock.now_ns();
-    if (actions.sample_tick) app.on_command_sent(end_ns);
-    if (answered && plant_tick % per_sample == 0) {
-      stats.wakeup_latency_us.record(static_cast<double>(start_ns - requested_ns) / kNsPerUs);
+    if (actions.sample_tick) {
+      const std::int64_t end_ns = clock.now_ns();
+      app.on_command_sent(end_ns);
+      stats.compute_us.record(static_cast<double>(end_ns - now_ns) / kNsPerUs);
     }
-    stats.compute_us.record(static_cast<double>(end_ns - start_ns) / kNsPerUs);
+    if (answered && plant_tick % per_sample == 0) {
+      stats.wakeup_latency_us.record(static_cast<double>(now_ns - requested_ns) / kNsPerUs);
+    }
     ++stats.ticks;
-    const ControllerState now = app.state();
-    const bool now_active = now == ControllerState::hold || now == ControllerState::dig || now == ControllerState::done;
-    if (now_active && answered) ++plant_tick;
-    if (now == ControllerState::safe_hold) clock.sleep_until(start_ns + s.subinterval_ns);
+    const ControllerState after = app.state();
+    const bool now_active = after == ControllerState::hold || after == ControllerState::dig ||
+                            after == ControllerState::done;
+    if (now_active && plant_moved_on) ++plant_tick;
+    if (after == ControllerState::safe_hold) clock.sleep_until(now_ns + s.subinterval_ns);
   }
   return tick;
 }

@@ -35,6 +35,12 @@ struct SensorSnapshot {
   bool bus_off = false;
 };
 
+enum class SensorSetStatus : std::uint8_t {
+  complete,  ///< the set of the requested subinterval was taken
+  skipped,   ///< the plant has moved past it, the set is incomplete (the tick counts as missing)
+  timeout,   ///< nothing more arrived before the deadline
+};
+
 /// The controller's heartbeat, as the status frame carries it.
 struct ControllerStatusReport {
   ControllerState state = ControllerState::boot;
@@ -49,13 +55,16 @@ class ControllerIo {
   virtual ~ControllerIo() = default;
   /// Real time: drains every frame received since the last call, non-blocking.
   virtual void read_sensors(SensorSnapshot& out) = 0;
-  /// Lockstep: receives frames until one complete sensor set (one plant subinterval: its
-  /// encoder and force frames) has been taken, or `deadline_ns` (on the loop's clock) has
-  /// passed, and hands it over like read_sensors(). Frames of later subintervals, which a
-  /// pipelined plant may already have sent, stay queued for the next call. True if complete.
-  virtual bool read_next_sensor_set(SensorSnapshot& out, std::int64_t deadline_ns) = 0;
+  /// Lockstep: receives frames until the complete sensor set of plant subinterval
+  /// `subinterval` (its encoder and force frames) has been taken, a frame of a later
+  /// subinterval shows that this one will not complete (a frame of it was rejected), or
+  /// `deadline_ns` (on the loop's clock) has passed; hands over like read_sensors(). Frames
+  /// of later subintervals, which a pipelined plant may already have sent, stay queued.
+  virtual SensorSetStatus read_next_sensor_set(SensorSnapshot& out, std::int64_t deadline_ns,
+                                               std::uint64_t subinterval) = 0;
   virtual void send_command(const model::CylinderForces& command_N) = 0;
-  virtual void send_sync(std::uint32_t tick) = 0;
+  /// SYNC frames for ticks first..last, in order (one bus call where the backend can).
+  virtual void send_syncs(std::uint32_t first_tick, std::uint32_t last_tick) = 0;
   virtual void send_status(const ControllerStatusReport& status) = 0;
 };
 

@@ -13,6 +13,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string_view>
 
 #include "hal/can/bus_health.hpp"
@@ -53,6 +54,17 @@ class CanBus {
   /// call or the virtual bus's delivery to its endpoints; no allocation.
   [[nodiscard]] virtual SendStatus send(const CanFrame& frame) noexcept = 0;
 
+  /// Puts several frames out in order; stops at the first that is not sent (its reason is
+  /// in health()) and returns how many were. The default sends one by one; a backend may do
+  /// it in one system call. No allocation.
+  [[nodiscard]] virtual std::size_t send_many(std::span<const CanFrame> frames) noexcept {
+    std::size_t sent = 0;
+    for (const CanFrame& f : frames) {
+      if (send(f) != SendStatus::ok) break;
+      ++sent;
+    }
+    return sent;
+  }
   /// Hands out the oldest queued data frame that passed the filter, with its receive
   /// timestamp. Error frames met on the way are accounted in health() and not handed out.
   /// Never blocks; no allocation.

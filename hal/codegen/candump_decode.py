@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """candump_decode.py: a can-utils candump log read with the bus protocol's DBC.
 
 Prints every frame of LOG ("(1700000000.000000) vcan0 100#58A58661793E1900" lines, as

@@ -2,21 +2,26 @@
 """dbc_codegen.py: the bus protocol's DBC turned into a C++ codec, a bus-load table and doc tables.
 
 The DBC (hal/excavator.dbc) is the single source of truth. This script, standard library only,
-is run by CMake at build time and
+is run by CMake at build time (hal/protocol/CMakeLists.txt) and
 
-  --header OUT.hpp      writes the C++ codec: per message a struct of physical values, its
-                        constants (ID, DLC, cycle time, E2E data ID, signal table) and
-                        pack()/unpack(); the arithmetic lives in hal/protocol/codec_support.hpp.
+  --header OUT.hpp      writes the C++ codec: per message a struct of physical values (unit in
+                        each member's name), its constants (ID, DLC, cycle time, E2E data ID,
+                        signal table), pack(msg, counter) -> PackedFrame and
+                        unpack<Msg>(bytes) -> Unpacked<Msg>; the API is summarised at the top
+                        of the header, the arithmetic lives in hal/protocol/codec_support.hpp.
+  --namespace NS        the C++ namespace of that header (default hal::protocol).
   --bus-load            prints the worst-case bus load of 1 Mbit/s classical CAN implied by the
                         DLCs and GenMsgCycleTime (real-time mode, and lockstep mode with SYNC);
                         --max-load-percent P fails (exit 1) if real-time mode exceeds P.
   --check-doc DOC.md    fails (exit 1) if the generated sections of DOC.md differ from what the
-                        DBC implies, or a value-table entry is not mentioned in it;
+                        DBC implies, or a fault code has no row in its reaction table;
   --update-doc DOC.md   rewrites those sections.
 
 It refuses (exit 2, "file:line: error: ...") every DBC feature the codec does not implement
-rather than generating something subtly different: extended IDs, multiplexing, float signals,
-limits off the scale grid, overlapping signals, frames without the E2E header, and so on.
+rather than generating something subtly different: extended or wider than 11-bit IDs, CAN FD
+lengths, multiplexing, float signals, environment variables, limits off the scale grid or
+wider than the field, overlapping signals, frames without the E2E header, and so on
+(tests/hal_protocol/test_dbc_codegen.py has one case each).
 
 Usage: dbc_codegen.py DBC [--header OUT --namespace NS] [--bus-load [--markdown]
                           [--max-load-percent P]] [--check-doc DOC | --update-doc DOC]

@@ -26,16 +26,14 @@ void ControllerLink::accept(const can::CanFrame& frame) {
   FaultCode verdict = FaultCode::none;
   switch (frame.id) {
     case protocol::EncoderBoomArm::kId: {
-      const std::uint32_t lost_before = boom_arm_rx_.e2e_counters().lost_frames;
       const auto r = boom_arm_rx_.receive(bytes, frames_seen_);
       verdict = classify(r, rejections_);
       if (verdict == FaultCode::none) {
-        const std::uint32_t gap = boom_arm_rx_.e2e_counters().lost_frames - lost_before;
-        encoder_frames_ += 1 + static_cast<std::int64_t>(gap);
-        pending_.reading.theta_rad(0) = r.msg.theta2_rad;
-        pending_.reading.theta_rad(1) = r.msg.theta3_rad;
-        pending_.reading.source_tick = encoder_frames_;
-        have_boom_arm_ = true;
+        stage(boom_arm_rx_.e2e().last_counter());
+        staged_.reading.theta_rad(0) = r.msg.theta2_rad;
+        staged_.reading.theta_rad(1) = r.msg.theta3_rad;
+        staged_.boom_arm = true;
+        commit();
       }
       break;
     }
@@ -43,8 +41,10 @@ void ControllerLink::accept(const can::CanFrame& frame) {
       const auto r = bucket_rx_.receive(bytes, frames_seen_);
       verdict = classify(r, rejections_);
       if (verdict == FaultCode::none) {
-        pending_.reading.theta_rad(2) = r.msg.theta4_rad;
-        have_bucket_ = true;
+        stage(bucket_rx_.e2e().last_counter());
+        staged_.reading.theta_rad(2) = r.msg.theta4_rad;
+        staged_.bucket = true;
+        commit();
       }
       break;
     }
@@ -52,9 +52,11 @@ void ControllerLink::accept(const can::CanFrame& frame) {
       const auto r = force_rx_.receive(bytes, frames_seen_);
       verdict = classify(r, rejections_);
       if (verdict == FaultCode::none) {
-        pending_.reading.bucket_force.tangential_N = r.msg.force_tangential_N;
-        pending_.reading.bucket_force.normal_N = r.msg.force_normal_N;
-        have_force_ = true;
+        stage(force_rx_.e2e().last_counter());
+        staged_.reading.bucket_force.tangential_N = r.msg.force_tangential_N;
+        staged_.reading.bucket_force.normal_N = r.msg.force_normal_N;
+        staged_.force = true;
+        commit();
       }
       break;
     }
@@ -77,9 +79,42 @@ void ControllerLink::accept(const can::CanFrame& frame) {
   if (verdict != FaultCode::none) pending_.last_rejection = verdict;
 }
 
-void ControllerLink::drain(bool stop_when_complete) {
+void ControllerLink::stage(std::uint8_t counter) {
+  if (staged_.counter != counter) {
+    // A frame of another subinterval: whatever was staged will not complete any more.
+    staged_.counter = counter;
+    staged_.boom_arm = staged_.bucket = staged_.force = false;
+  }
+}
+
+void ControllerLink::commit() {
+  if (!(staged_.boom_arm && staged_.bucket && staged_.force)) return;
+  const auto counter = static_cast<std::uint8_t>(staged_.counter);
+  if (last_committed_counter_ < 0) {
+    committed_subinterval_ = counter;  // the plant's first subinterval we see (0 in lockstep)
+  } else {
+    const auto step = static_cast<std::uint8_t>((counter - last_committed_counter_) & protocol::kE2eCounterMask);
+    committed_subinterval_ += step;
+  }
+  last_committed_counter_ = counter;
+  pending_.reading = staged_.reading;
+  pending_.reading.source_tick = committed_subinterval_;
+  complete_since_read_ = true;
+  staged_.boom_arm = staged_.bucket = staged_.force = false;
+}
+
+bool ControllerLink::next_frame(can::CanFrame& frame) {
+  if (have_lookahead_) {
+    frame = lookahead_;
+    have_lookahead_ = false;
+    return true;
+  }
+  return bus_.receive(frame) == can::ReceiveStatus::frame;
+}
+
+void ControllerLink::drain() {
   can::CanFrame frame;
-  while (!(stop_when_complete && complete()) && bus_.receive(frame) == can::ReceiveStatus::frame) {
+  while (next_frame(frame)) {
     if (in_blocks(frame.id)) {
       accept(frame);
     } else {
@@ -89,34 +124,60 @@ void ControllerLink::drain(bool stop_when_complete) {
   pending_.bus_off = bus_.health().bus_off;
 }
 
-bool ControllerLink::read_next_sensor_set(excavator::app::SensorSnapshot& out, std::int64_t deadline_ns) {
+excavator::app::SensorSetStatus ControllerLink::read_next_sensor_set(excavator::app::SensorSnapshot& out,
+                                                                     std::int64_t deadline_ns,
+                                                                     std::uint64_t subinterval) {
+  using excavator::app::SensorSetStatus;
+  const auto wanted = static_cast<std::uint8_t>(subinterval & protocol::kE2eCounterMask);
+  SensorSetStatus status = SensorSetStatus::timeout;
+  can::CanFrame frame;
   for (;;) {
-    drain(true);
-    if (complete()) break;
+    if (next_frame(frame)) {
+      if (!in_blocks(frame.id)) {
+        count(rejections_.foreign_id);
+        continue;
+      }
+      const bool sensor = frame.id == protocol::EncoderBoomArm::kId || frame.id == protocol::EncoderBucket::kId ||
+                          frame.id == protocol::BucketForce::kId;
+      if (sensor) {
+        // Up to half the counter circle ahead: a frame of a later subinterval. The wanted set
+        // is then incomplete (one of its frames was rejected); keep the frame for next time.
+        const auto ahead = static_cast<std::uint8_t>((protocol::e2e_counter(frame.payload()) - wanted) &
+                                                     protocol::kE2eCounterMask);
+        if (ahead >= 1 && ahead <= 7) {
+          lookahead_ = frame;
+          have_lookahead_ = true;
+          status = SensorSetStatus::skipped;
+          break;
+        }
+      }
+      accept(frame);
+      if (complete_since_read_ && last_committed_counter_ == wanted) {
+        status = SensorSetStatus::complete;
+        break;
+      }
+      continue;
+    }
     const std::int64_t remaining = deadline_ns - clock_.now_ns();
     if (remaining <= 0) break;
     const can::WaitStatus w = bus_.wait_readable(remaining);
-    if (w == can::WaitStatus::timeout) {
-      drain(true);
-      break;
-    }
-    if (w != can::WaitStatus::readable) {
-      // A backend that cannot wait is polled until the deadline.
-      clock_.yield();
-    }
+    if (w == can::WaitStatus::timeout) continue;  // one last look, then the deadline ends it
+    if (w != can::WaitStatus::readable) clock_.yield();  // a backend that cannot wait is polled
   }
-  const bool got = complete();
+  pending_.bus_off = bus_.health().bus_off;
+  // Only the wanted subinterval's set makes this tick's sensors complete.
+  if (status != SensorSetStatus::complete) complete_since_read_ = false;
   hand_over(out);
-  return got;
+  return status;
 }
 
 void ControllerLink::read_sensors(excavator::app::SensorSnapshot& out) {
-  drain(false);
+  drain();
   hand_over(out);
 }
 
 void ControllerLink::hand_over(excavator::app::SensorSnapshot& out) {
-  pending_.complete = complete();
+  pending_.complete = complete_since_read_;
   if (pending_.complete) pending_.ever_complete = true;
   pending_.rejected_frames = rejections_.total();
   rejections_.lost = 0;
@@ -127,7 +188,7 @@ void ControllerLink::hand_over(excavator::app::SensorSnapshot& out) {
   pending_.lost_frames = rejections_.lost;
   out = pending_;
   // What is reported once is not reported again: completeness and rejections are per read.
-  have_boom_arm_ = have_bucket_ = have_force_ = false;
+  complete_since_read_ = false;
   pending_.value_out_of_range = false;
   pending_.last_rejection = FaultCode::none;
 }
@@ -156,10 +217,24 @@ void ControllerLink::send_command(const excavator::model::CylinderForces& comman
   transmit(msg, command_counter_);
 }
 
-void ControllerLink::send_sync(std::uint32_t tick) {
-  protocol::Sync msg;
-  msg.tick = tick;
-  transmit(msg, sync_counter_);
+void ControllerLink::send_syncs(std::uint32_t first_tick, std::uint32_t last_tick) {
+  constexpr std::size_t kMaxBurst = 32;
+  std::array<can::CanFrame, kMaxBurst> frames{};
+  std::size_t ready = 0;
+  for (std::uint32_t tick = first_tick; tick <= last_tick && ready < kMaxBurst; ++tick) {
+    protocol::Sync msg;
+    msg.tick = tick;
+    const protocol::PackedFrame packed = protocol::pack(msg, sync_counter_);
+    if (!packed.result.ok()) {
+      ++sends_.unencodable;
+      continue;
+    }
+    sync_counter_ = protocol::e2e_next_counter(sync_counter_);
+    frames[ready++] = can::make_frame(static_cast<std::uint16_t>(packed.id), packed.payload());
+  }
+  const std::size_t sent = bus_.send_many(std::span<const can::CanFrame>(frames.data(), ready));
+  sends_.sent += sent;
+  sends_.bus_refused += ready - sent;
 }
 
 void ControllerLink::send_status(const excavator::app::ControllerStatusReport& status) {

@@ -31,21 +31,24 @@ class ControllerLink final : public excavator::app::ControllerIo {
   ControllerLink(can::CanBus& bus, excavator::app::LoopClock& clock);
 
   void read_sensors(excavator::app::SensorSnapshot& out) override;
-  bool read_next_sensor_set(excavator::app::SensorSnapshot& out, std::int64_t deadline_ns) override;
+  excavator::app::SensorSetStatus read_next_sensor_set(excavator::app::SensorSnapshot& out, std::int64_t deadline_ns,
+                                                       std::uint64_t subinterval) override;
   void send_command(const excavator::model::CylinderForces& command_N) override;
-  void send_sync(std::uint32_t tick) override;
+  void send_syncs(std::uint32_t first_tick, std::uint32_t last_tick) override;
   void send_status(const excavator::app::ControllerStatusReport& status) override;
 
   const RejectionCounters& rejections() const { return rejections_; }
   const SendCounters& sends() const { return sends_; }
 
  private:
-  /// Receives and checks frames; with `stop_when_complete`, stops right after the frame that
-  /// completes a sensor set.
-  void drain(bool stop_when_complete);
+  void drain();
+  bool next_frame(can::CanFrame& frame);
   void hand_over(excavator::app::SensorSnapshot& out);
+  /// A sensor frame accepted with alive counter `counter`; commits the set once its three
+  /// frames carry the same counter (readings of one subinterval are never mixed).
+  void stage(std::uint8_t counter);
+  void commit();
   void accept(const can::CanFrame& frame);
-  bool complete() const { return have_boom_arm_ && have_bucket_ && have_force_; }
   template <typename Message>
   void transmit(const Message& msg, std::uint8_t& counter);
 
@@ -57,10 +60,17 @@ class ControllerLink final : public excavator::app::ControllerIo {
   protocol::MessageReceiver<protocol::PlantStatus> plant_status_rx_{15, 0};
   std::uint64_t frames_seen_ = 0;  // the E2E receivers' notion of time (timeouts are the app's)
   excavator::app::SensorSnapshot pending_;
-  bool have_boom_arm_ = false;
-  bool have_bucket_ = false;
-  bool have_force_ = false;
-  std::int64_t encoder_frames_ = -1;
+  // The set being assembled: values and which of the three frames arrived, for one counter.
+  struct StagedSet {
+    int counter = -1;
+    bool boom_arm = false, bucket = false, force = false;
+    excavator::control::SensorReading reading;
+  } staged_;
+  bool complete_since_read_ = false;  // a set was committed since the last hand-over
+  int last_committed_counter_ = -1;
+  std::int64_t committed_subinterval_ = -1;  // unwrapped from the counters
+  bool have_lookahead_ = false;               // a frame of a later subinterval, kept back
+  can::CanFrame lookahead_;
   RejectionCounters rejections_;
   SendCounters sends_;
   std::uint8_t command_counter_ = 0;

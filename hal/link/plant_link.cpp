@@ -107,7 +107,7 @@ void PlantLink::transmit(const Message& msg, std::uint8_t& counter) {
   }
 }
 
-void PlantLink::send_sensors(const excavator::plant::PlantSensors& sensors) {
+void PlantLink::send_sensors(const excavator::plant::PlantSensors& sensors, std::uint64_t subinterval) {
   protocol::EncoderBoomArm boom_arm;
   boom_arm.theta2_rad = sensors.theta_rad(0);
   boom_arm.theta3_rad = sensors.theta_rad(1);
@@ -116,14 +116,42 @@ void PlantLink::send_sensors(const excavator::plant::PlantSensors& sensors) {
   protocol::BucketForce force;
   force.force_tangential_N = sensors.bucket_force.tangential_N;
   force.force_normal_N = sensors.bucket_force.normal_N;
-  // Boom/arm last: the controller's lockstep wait completes on the full set either way, and
-  // its subinterval count follows the boom/arm frame.
-  transmit(bucket, bucket_counter_);
-  transmit(force, force_counter_);
-  transmit(boom_arm, boom_arm_counter_);
+  // Queued: one bus call per flush (one system call on SocketCAN). Boom/arm last: the
+  // controller's subinterval count follows the boom/arm frame, and a set is complete with it.
+  if (queued_ + 3 > kQueueFrames) flush();
+  // One counter for the three frames of a subinterval: each message's counter still steps
+  // by one per frame, and the receiver assembles a set from frames with equal counters.
+  const auto counter = static_cast<std::uint8_t>(subinterval % protocol::kE2eCounterModulo);
+  std::uint8_t c = counter;
+  if (pack_into(bucket, c, queue_[queued_])) ++queued_;
+  c = counter;
+  if (pack_into(force, c, queue_[queued_])) ++queued_;
+  c = counter;
+  if (pack_into(boom_arm, c, queue_[queued_])) ++queued_;
+}
+
+void PlantLink::flush() {
+  if (queued_ == 0) return;
+  const std::size_t sent = bus_.send_many(std::span<const can::CanFrame>(queue_.data(), queued_));
+  sends_.sent += sent;
+  sends_.bus_refused += queued_ - sent;
+  queued_ = 0;
+}
+
+template <typename Message>
+bool PlantLink::pack_into(const Message& msg, std::uint8_t& counter, can::CanFrame& frame) {
+  const protocol::PackedFrame packed = protocol::pack(msg, counter);
+  if (!packed.result.ok()) {
+    ++sends_.unencodable;
+    return false;
+  }
+  counter = protocol::e2e_next_counter(counter);
+  frame = can::make_frame(static_cast<std::uint16_t>(packed.id), packed.payload());
+  return true;
 }
 
 void PlantLink::send_status(const excavator::plant::PlantStatusReport& status) {
+  flush();  // keeps the order: sensors queued before this status go out before it
   protocol::PlantStatus msg;
   msg.plant_state = static_cast<protocol::PlantState>(status.state);
   msg.fault_code = static_cast<protocol::FaultCode>(status.fault);

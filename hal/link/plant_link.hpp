@@ -20,8 +20,9 @@ class PlantLink final : public excavator::plant::PlantIo {
 
   void drain(excavator::plant::PlantInputs& out) override;
   bool wait_for_input(std::int64_t deadline_ns) override;
-  void send_sensors(const excavator::plant::PlantSensors& sensors) override;
+  void send_sensors(const excavator::plant::PlantSensors& sensors, std::uint64_t subinterval) override;
   void send_status(const excavator::plant::PlantStatusReport& status) override;
+  void flush() override;
 
   const RejectionCounters& rejections() const { return rejections_; }
   const SendCounters& sends() const { return sends_; }
@@ -30,6 +31,9 @@ class PlantLink final : public excavator::plant::PlantIo {
   void accept(const can::CanFrame& frame, excavator::plant::PlantInputs& out);
   template <typename Message>
   void transmit(const Message& msg, std::uint8_t& counter);
+  /// Packs with the next alive counter; false (counted) when the DBC cannot carry a value.
+  template <typename Message>
+  bool pack_into(const Message& msg, std::uint8_t& counter, can::CanFrame& frame);
 
   can::CanBus& bus_;
   excavator::app::LoopClock& clock_;
@@ -40,10 +44,12 @@ class PlantLink final : public excavator::plant::PlantIo {
   excavator::plant::PlantInputs sticky_;  // what persists between drains (controller status)
   RejectionCounters rejections_;
   SendCounters sends_;
-  std::uint8_t boom_arm_counter_ = 0;
-  std::uint8_t bucket_counter_ = 0;
-  std::uint8_t force_counter_ = 0;
   std::uint8_t status_counter_ = 0;
+  /// Sensor frames queued since the last flush(): a lockstep burst of SYNCs is answered with
+  /// one bus call. Full → flushed early, never dropped.
+  static constexpr std::size_t kQueueFrames = 48;
+  std::array<can::CanFrame, kQueueFrames> queue_{};
+  std::size_t queued_ = 0;
 };
 
 }  // namespace hal::link

@@ -93,7 +93,8 @@ foreach(triple arm-linux-gnueabihf aarch64-linux-gnu)
               "${PROJECT_SOURCE_DIR}/hal/protocol/crc8_sae_j1850.cpp"
               "${PROJECT_SOURCE_DIR}/hal/protocol/e2e_frame.cpp"
               "${PROJECT_SOURCE_DIR}/hal/protocol/e2e_receiver.cpp"
-              "${PROJECT_SOURCE_DIR}/hal/protocol/excavator_messages_invariants.cpp")
+              "${PROJECT_SOURCE_DIR}/hal/protocol/excavator_messages_invariants.cpp"
+              "${CMAKE_CURRENT_SOURCE_DIR}/codec_instantiation.cpp")
     set_tests_properties(hal_protocol_compiles_for_${triple} PROPERTIES LABELS "unit;cross")
   endif()
 endforeach()

@@ -220,7 +220,11 @@ SocketCanBus::SocketCanBus(SocketCanBus&& other) noexcept
       name_length_(other.name_length_),
       filter_(other.filter_),
       health_(other.health_),
-      kernel_drop_count_(other.kernel_drop_count_) {}
+      kernel_drop_count_(other.kernel_drop_count_),
+      batch_(other.batch_),
+      batch_count_(std::exchange(other.batch_count_, 0)),
+      batch_next_(std::exchange(other.batch_next_, 0)),
+      batch_was_short_(other.batch_was_short_) {}
 
 SocketCanBus& SocketCanBus::operator=(SocketCanBus&& other) noexcept {
   if (this != &other) {
@@ -231,6 +235,10 @@ SocketCanBus& SocketCanBus::operator=(SocketCanBus&& other) noexcept {
     filter_ = other.filter_;
     health_ = other.health_;
     kernel_drop_count_ = other.kernel_drop_count_;
+    batch_ = other.batch_;
+    batch_count_ = std::exchange(other.batch_count_, 0);
+    batch_next_ = std::exchange(other.batch_next_, 0);
+    batch_was_short_ = other.batch_was_short_;
   }
   return *this;
 }
@@ -280,47 +288,81 @@ SendStatus SocketCanBus::send(const CanFrame& frame) noexcept {
   }
 }
 
-ReceiveStatus SocketCanBus::receive(CanFrame& frame) noexcept {
-  for (;;) {
-    can_frame raw{};
-    iovec buffer{&raw, sizeof raw};
-    alignas(cmsghdr) unsigned char control[CMSG_SPACE(sizeof(timespec)) + CMSG_SPACE(sizeof(std::uint32_t))];
-    msghdr message{};
-    message.msg_iov = &buffer;
-    message.msg_iovlen = 1;
-    message.msg_control = control;
-    message.msg_controllen = sizeof control;
+static_assert(sizeof(can_frame) == sizeof(can_frame_bytes), "can_frame_bytes must hold one struct can_frame");
 
-    const ssize_t received = ::recvmsg(fd_, &message, MSG_DONTWAIT);
+bool SocketCanBus::fetch_batch() noexcept {
+  std::array<mmsghdr, kReceiveBatch> headers{};
+  std::array<iovec, kReceiveBatch> buffers{};
+  for (std::size_t i = 0; i < kReceiveBatch; ++i) {
+    buffers[i] = {batch_[i].raw.bytes.data(), sizeof(can_frame)};
+    headers[i].msg_hdr.msg_iov = &buffers[i];
+    headers[i].msg_hdr.msg_iovlen = 1;
+    headers[i].msg_hdr.msg_control = batch_[i].control.data();
+    headers[i].msg_hdr.msg_controllen = batch_[i].control.size();
+  }
+  for (;;) {
+    const int received = ::recvmmsg(fd_, headers.data(), static_cast<unsigned>(kReceiveBatch), MSG_DONTWAIT, nullptr);
     if (received < 0) {
       const int os_error = errno;
       if (os_error == EINTR) continue;
-      if (os_error == EAGAIN || os_error == EWOULDBLOCK) return ReceiveStatus::empty;
+      batch_count_ = batch_next_ = 0;
+      if (os_error == EAGAIN || os_error == EWOULDBLOCK) return false;
       ++health_.receive_errors;
       health_.last_os_error = os_error;
-      return ReceiveStatus::error;
+      return false;
     }
+    const auto count = static_cast<std::size_t>(received);
+    for (std::size_t i = 0; i < count; ++i) {
+      batch_[i].length = headers[i].msg_len;
+      batch_[i].control_length = headers[i].msg_hdr.msg_controllen;
+    }
+    batch_count_ = count;
+    batch_next_ = 0;
+    batch_was_short_ = count < kReceiveBatch;
+    return true;
+  }
+}
 
+ReceiveStatus SocketCanBus::receive(CanFrame& frame) noexcept {
+  for (;;) {
+    if (batch_next_ == batch_count_) {
+      if (batch_was_short_) {
+        // The last fetch found the queue empty behind its frames: report it without asking
+        // the kernel again; the next call fetches anew.
+        batch_was_short_ = false;
+        batch_count_ = batch_next_ = 0;
+        return ReceiveStatus::empty;
+      }
+      const std::uint64_t errors_before = health_.receive_errors;
+      if (!fetch_batch()) return health_.receive_errors != errors_before ? ReceiveStatus::error : ReceiveStatus::empty;
+    }
+    ReceivedMessage& message = batch_[batch_next_++];
+    can_frame raw{};
+    std::memcpy(&raw, message.raw.bytes.data(), sizeof raw);
+
+    msghdr header{};
+    header.msg_control = message.control.data();
+    header.msg_controllen = message.control_length;
     std::int64_t timestamp_ns = 0;
     bool has_timestamp = false;
-    for (cmsghdr* header = CMSG_FIRSTHDR(&message); header != nullptr; header = CMSG_NXTHDR(&message, header)) {
-      if (header->cmsg_level != SOL_SOCKET) continue;
-      if (header->cmsg_type == SCM_TIMESTAMPNS) {
+    for (cmsghdr* c = CMSG_FIRSTHDR(&header); c != nullptr; c = CMSG_NXTHDR(&header, c)) {
+      if (c->cmsg_level != SOL_SOCKET) continue;
+      if (c->cmsg_type == SCM_TIMESTAMPNS) {
         timespec stamp{};
-        std::memcpy(&stamp, CMSG_DATA(header), sizeof stamp);
+        std::memcpy(&stamp, CMSG_DATA(c), sizeof stamp);
         timestamp_ns = static_cast<std::int64_t>(stamp.tv_sec) * kNanosecondsPerSecond +
                        static_cast<std::int64_t>(stamp.tv_nsec);
         has_timestamp = true;
-      } else if (header->cmsg_type == SO_RXQ_OVFL) {
+      } else if (c->cmsg_type == SO_RXQ_OVFL) {
         std::uint32_t drops = 0;
-        std::memcpy(&drops, CMSG_DATA(header), sizeof drops);
+        std::memcpy(&drops, CMSG_DATA(c), sizeof drops);
         // Unsigned difference: correct across the kernel counter's wrap-around.
         health_.rx_overflows += static_cast<std::uint32_t>(drops - kernel_drop_count_);
         kernel_drop_count_ = drops;
       }
     }
 
-    if (received != static_cast<ssize_t>(sizeof raw) || raw.len > CAN_MAX_DLEN) {
+    if (message.length != sizeof raw || raw.len > CAN_MAX_DLEN) {
       ++health_.frames_ignored;  // not a classical CAN frame (CAN FD frames are not enabled)
       continue;
     }
@@ -347,7 +389,53 @@ ReceiveStatus SocketCanBus::receive(CanFrame& frame) noexcept {
   }
 }
 
+std::size_t SocketCanBus::send_many(std::span<const CanFrame> frames) noexcept {
+  constexpr std::size_t kMaxBatch = 16;
+  std::size_t sent = 0;
+  while (sent < frames.size()) {
+    std::size_t n = std::min(kMaxBatch, frames.size() - sent);
+    // Frames the single-frame path would refuse (invalid, bus-off) end the batch before them.
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!frames[sent + i].is_valid() || health_.bus_off) {
+        n = i;
+        break;
+      }
+    }
+    if (n == 0) {
+      static_cast<void>(send(frames[sent]));  // refused and counted there, with its reason
+      return sent;
+    }
+    std::array<can_frame, kMaxBatch> raws{};
+    std::array<iovec, kMaxBatch> buffers{};
+    std::array<mmsghdr, kMaxBatch> headers{};
+    for (std::size_t i = 0; i < n; ++i) {
+      const CanFrame& f = frames[sent + i];
+      raws[i].can_id = f.id;
+      raws[i].len = f.dlc;
+      std::copy_n(f.data.begin(), f.dlc, raws[i].data);
+      buffers[i] = {&raws[i], sizeof(can_frame)};
+      headers[i].msg_hdr.msg_iov = &buffers[i];
+      headers[i].msg_hdr.msg_iovlen = 1;
+    }
+    const int written = ::sendmmsg(fd_, headers.data(), static_cast<unsigned>(n), MSG_DONTWAIT);
+    if (written <= 0) {
+      // Let the single-frame path classify and count the refusal of the first frame.
+      if (send(frames[sent]) != SendStatus::ok) return sent;
+      ++sent;
+      continue;
+    }
+    health_.frames_sent += static_cast<std::uint64_t>(written);
+    sent += static_cast<std::size_t>(written);
+    if (static_cast<std::size_t>(written) < n) {
+      if (send(frames[sent]) != SendStatus::ok) return sent;
+      ++sent;
+    }
+  }
+  return sent;
+}
+
 WaitStatus SocketCanBus::wait_readable(std::int64_t timeout_ns) noexcept {
+  if (batch_next_ < batch_count_) return WaitStatus::readable;  // fetched, not handed out yet
   pollfd descriptor{fd_, POLLIN, 0};
   timespec timeout{};
   timespec* timeout_or_forever = nullptr;

@@ -28,6 +28,11 @@
 
 namespace hal::can {
 
+/// Storage for one struct can_frame (16 bytes), without the kernel header in this header.
+struct can_frame_bytes {
+  alignas(8) std::array<unsigned char, 16> bytes;
+};
+
 struct SocketCanOptions {
   /// CAN_RAW_LOOPBACK: other sockets on this host see the frames this one sends.
   bool loopback = true;
@@ -73,9 +78,17 @@ class SocketCanBus final : public CanBus {
   /// One non-blocking send(2). tx_buffer_full on EAGAIN/ENOBUFS (queue full), interface_down
   /// on ENETDOWN, bus_off while the controller last reported bus-off (nothing is written).
   [[nodiscard]] SendStatus send(const CanFrame& frame) noexcept override;
+  /// Several frames in one sendmmsg(2); stops at the first frame the kernel refuses.
+  [[nodiscard]] std::size_t send_many(std::span<const CanFrame> frames) noexcept override;
   /// Reads until a data frame or an empty queue; error frames read on the way are accounted.
+  /// Frames are fetched up to kReceiveBatch at a time with one recvmmsg(2) and handed out one
+  /// by one: draining a tick's frames costs one system call, not one per frame (which matters
+  /// where system calls are expensive, e.g. under user-mode Linux). A batch shorter than
+  /// kReceiveBatch means the queue was empty when it was read: the call after its last frame
+  /// reports `empty` without another system call.
   [[nodiscard]] ReceiveStatus receive(CanFrame& frame) noexcept override;
-  /// ppoll(2) for POLLIN; a signal ends the wait early with `timeout`.
+  /// ppoll(2) for POLLIN (readable at once while a fetched batch is not handed out yet); a
+  /// signal ends the wait early with `timeout`.
   [[nodiscard]] WaitStatus wait_readable(std::int64_t timeout_ns) noexcept override;
   [[nodiscard]] BusHealth health() const noexcept override { return health_; }
 
@@ -96,6 +109,23 @@ class SocketCanBus final : public CanBus {
   BusHealth health_;
   /// Last SO_RXQ_OVFL value: the kernel counts drops since the socket was opened, mod 2^32.
   std::uint32_t kernel_drop_count_ = 0;
+
+ public:
+  static constexpr std::size_t kReceiveBatch = 32;
+
+ private:
+  /// One fetched message: the raw frame and its ancillary data (timestamp, drop counter).
+  struct ReceivedMessage {
+    can_frame_bytes raw{};
+    alignas(8) std::array<unsigned char, 64> control{};
+    std::size_t length = 0;
+    std::size_t control_length = 0;
+  };
+  bool fetch_batch() noexcept;
+  std::array<ReceivedMessage, kReceiveBatch> batch_{};
+  std::size_t batch_count_ = 0;
+  std::size_t batch_next_ = 0;
+  bool batch_was_short_ = false;
 };
 
 }  // namespace hal::can
