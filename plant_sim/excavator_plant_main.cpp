@@ -129,6 +129,7 @@ int main(int argc, char** argv) {
            << plant::to_string(report.exit) << "\",\n  \"lock_reason\": \"" << app::to_string(report.lock_reason)
            << "\",\n  \"lock_step\": " << report.lock_step << ",\n  \"last_command_step\": " << report.last_command_step
            << ",\n  \"subintervals_from_last_command_to_lock\": " << (report.lock_step - report.last_command_step)
+           << ",\n  \"on_schedule_subintervals_without_command_at_lock\": " << report.quiet_subintervals_at_lock
            << ",\n  \"ms_from_last_command_to_lock\": "
            << static_cast<double>(report.lock_ns - report.last_command_ns) / 1e6 << ",\n  \"steps\": " << machine.steps()
            << ",\n  \"duplicate_syncs\": " << report.duplicate_syncs << ",\n  \"skipped_syncs\": " << report.skipped_syncs

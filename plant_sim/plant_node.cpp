@@ -29,6 +29,7 @@ void PlantNode::lock(app::FaultCode reason, std::int64_t now_ns) {
   state_ = app::PlantState::locked;
   report_.lock_reason = reason;
   report_.lock_step = plant_.steps();
+  report_.quiet_subintervals_at_lock = quiet_subintervals_;
   report_.lock_ns = now_ns;
   status_due_ = true;
 }

@@ -50,6 +50,7 @@ struct PlantRunReport {
   PlantExit exit = PlantExit::stopped;
   app::FaultCode lock_reason = app::FaultCode::none;
   std::uint64_t lock_step = 0;                 ///< subinterval at which the valves closed
+  int quiet_subintervals_at_lock = 0;          ///< on-schedule subintervals without a command then
   std::uint64_t last_command_step = 0;         ///< subinterval of the last accepted command
   std::int64_t last_command_ns = 0;            ///< and its time on the loop clock
   std::int64_t lock_ns = 0;                    ///< time of the lock on the loop clock

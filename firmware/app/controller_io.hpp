@@ -59,7 +59,8 @@ class ControllerIo {
   /// `subinterval` (its encoder and force frames) has been taken, a frame of a later
   /// subinterval shows that this one will not complete (a frame of it was rejected), or
   /// `deadline_ns` (on the loop's clock) has passed; hands over like read_sensors(). Frames
-  /// of later subintervals, which a pipelined plant may already have sent, stay queued.
+  /// of later subintervals, which a pipelined plant may already have sent, stay queued (or
+  /// staged, for the one that showed the wanted set incomplete).
   virtual SensorSetStatus read_next_sensor_set(SensorSnapshot& out, std::int64_t deadline_ns,
                                                std::uint64_t subinterval) = 0;
   virtual void send_command(const model::CylinderForces& command_N) = 0;

@@ -49,6 +49,7 @@ void DigControllerApp::latch(FaultCode fault, std::uint64_t tick) {
   if (fault_ == FaultCode::none) {
     fault_ = fault;
     fault_tick_ = tick;
+    fault_catch_up_ticks_ = catch_up_ticks_while_missing_;
   }
   enter(ControllerState::safe_hold);
 }
@@ -84,8 +85,11 @@ TickActions DigControllerApp::on_tick(std::uint64_t tick, const SensorSnapshot& 
   } else if (active) {
     if (sensors.complete) {
       missing_ticks_ = 0;
+      catch_up_ticks_while_missing_ = 0;
     } else if (!catching_up) {
       ++missing_ticks_;
+    } else {
+      ++catch_up_ticks_while_missing_;
     }
     if (sensors.value_out_of_range || (sensors.complete && outside(plausible_, sensors.reading.theta_rad))) {
       latch(FaultCode::value_out_of_range, tick);

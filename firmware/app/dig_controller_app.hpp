@@ -61,6 +61,8 @@ class DigControllerApp {
   bool finished() const { return finished_; }
   /// Tick at which the fault was latched (valid when fault() != none).
   std::uint64_t fault_tick() const { return fault_tick_; }
+  /// Catch-up ticks among those between the last complete sensor set and the fault.
+  std::uint64_t fault_catch_up_ticks() const { return fault_catch_up_ticks_; }
   /// The last tick with a complete sensor set (valid once one arrived).
   std::uint64_t last_complete_tick() const { return last_complete_tick_; }
   /// Tick at which the hold (task tick 0) began.
@@ -90,6 +92,8 @@ class DigControllerApp {
   std::uint64_t last_status_tick_ = 0;
   bool status_due_ = true;
   int missing_ticks_ = 0;
+  std::uint64_t catch_up_ticks_while_missing_ = 0;
+  std::uint64_t fault_catch_up_ticks_ = 0;
   int done_samples_ = 0;
   bool finished_ = false;
   std::uint32_t rejected_ = 0;

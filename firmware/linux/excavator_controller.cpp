@@ -143,6 +143,7 @@ int main(int argc, char** argv) {
            << "\",\n  \"state\": \"" << app::to_string(dig.state()) << "\",\n  \"fault\": \""
            << app::to_string(dig.fault()) << "\",\n  \"fault_tick\": " << dig.fault_tick()
            << ",\n  \"last_complete_sensor_tick\": " << dig.last_complete_tick()
+           << ",\n  \"fault_catch_up_ticks\": " << dig.fault_catch_up_ticks()
            << ",\n  \"hold_start_tick\": " << dig.hold_start_tick()
            << ",\n  \"heap_allocations_in_loop\": " << (allocations_after - allocations_before)
            << ",\n  \"allocations_counted\": " << (tools::heap_allocations_counted() ? "true" : "false")

@@ -103,14 +103,7 @@ void ControllerLink::commit() {
   staged_.boom_arm = staged_.bucket = staged_.force = false;
 }
 
-bool ControllerLink::next_frame(can::CanFrame& frame) {
-  if (have_lookahead_) {
-    frame = lookahead_;
-    have_lookahead_ = false;
-    return true;
-  }
-  return bus_.receive(frame) == can::ReceiveStatus::frame;
-}
+bool ControllerLink::next_frame(can::CanFrame& frame) { return bus_.receive(frame) == can::ReceiveStatus::frame; }
 
 void ControllerLink::drain() {
   can::CanFrame frame;
@@ -137,23 +130,17 @@ excavator::app::SensorSetStatus ControllerLink::read_next_sensor_set(excavator::
         count(rejections_.foreign_id);
         continue;
       }
-      const bool sensor = frame.id == protocol::EncoderBoomArm::kId || frame.id == protocol::EncoderBucket::kId ||
-                          frame.id == protocol::BucketForce::kId;
-      if (sensor) {
-        // Up to half the counter circle ahead: a frame of a later subinterval. The wanted set
-        // is then incomplete (one of its frames was rejected); keep the frame for next time.
-        const auto ahead = static_cast<std::uint8_t>((protocol::e2e_counter(frame.payload()) - wanted) &
-                                                     protocol::kE2eCounterMask);
-        if (ahead >= 1 && ahead <= 7) {
-          lookahead_ = frame;
-          have_lookahead_ = true;
-          status = SensorSetStatus::skipped;
-          break;
-        }
-      }
       accept(frame);
       if (complete_since_read_ && last_committed_counter_ == wanted) {
         status = SensorSetStatus::complete;
+        break;
+      }
+      // An accepted frame of a later subinterval (up to half the counter circle ahead): the
+      // wanted set will not complete, one of its frames was rejected. The new frame stays
+      // staged for the next call. Rejected frames (stale replays) prove nothing and are passed.
+      const auto ahead = static_cast<std::uint8_t>((staged_.counter - wanted) & protocol::kE2eCounterMask);
+      if (staged_.counter >= 0 && ahead >= 1 && ahead <= 7) {
+        status = SensorSetStatus::skipped;
         break;
       }
       continue;

@@ -69,8 +69,7 @@ class ControllerLink final : public excavator::app::ControllerIo {
   bool complete_since_read_ = false;  // a set was committed since the last hand-over
   int last_committed_counter_ = -1;
   std::int64_t committed_subinterval_ = -1;  // unwrapped from the counters
-  bool have_lookahead_ = false;               // a frame of a later subinterval, kept back
-  can::CanFrame lookahead_;
+
   RejectionCounters rejections_;
   SendCounters sends_;
   std::uint8_t command_counter_ = 0;

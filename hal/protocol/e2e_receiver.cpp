@@ -114,15 +114,27 @@ E2eStatus E2eReceiver::check(std::span<const std::uint8_t> payload,
     saturating_add(counters_.repeated, 1U);
     return E2eStatus::repeated;
   }
-  const std::uint32_t gap = delta - 1U;
-  saturating_add(counters_.lost_frames, gap);
-  last_counter_ = counter;
   if (delta > config_.max_delta_counter) {
-    // Adopt the counter without refreshing the timeout: the stream resumes with the next
-    // in-sequence frame, while a sender that only ever jumps still times out.
+    // Not adopted at once: a single out-of-sequence frame is far more often a stale replay
+    // (or another node's old frame) than a sender that jumped, and adopting it would make the
+    // genuine next frame look out of sequence too. A second frame that continues the
+    // out-of-sequence one proves a real jump: the receiver then resynchronises on it.
+    if (candidate_valid_ && counter == static_cast<std::uint8_t>((candidate_counter_ + 1U) & kE2eCounterMask)) {
+      candidate_valid_ = false;
+      last_counter_ = counter;
+      last_accepted_ticks_ = now_ticks;
+      saturating_add(counters_.initial, 1U);
+      return E2eStatus::initial;
+    }
+    candidate_counter_ = counter;
+    candidate_valid_ = true;
     saturating_add(counters_.wrong_sequence, 1U);
     return E2eStatus::wrong_sequence;
   }
+  const std::uint32_t gap = delta - 1U;
+  saturating_add(counters_.lost_frames, gap);
+  last_counter_ = counter;
+  candidate_valid_ = false;
   last_accepted_ticks_ = now_ticks;
   if (gap == 0U) {
     saturating_add(counters_.ok, 1U);

@@ -14,9 +14,12 @@
 //   delta == 0                                           -> repeated        rejected (stale)
 //   delta == 1                                           -> ok              accepted
 //   2 <= delta <= max_delta_counter                      -> ok_some_lost    accepted, delta-1 lost
-//   delta > max_delta_counter                            -> wrong_sequence  rejected, delta-1 lost,
-//                                                          counter adopted (the next frame in
-//                                                          sequence is accepted again)
+//   delta > max_delta_counter                            -> wrong_sequence  rejected; not adopted,
+//                                                          but remembered: a next frame that
+//                                                          continues *it* (a sender that really
+//                                                          jumped) resyncs -> initial, accepted.
+//                                                          A stale replay thus costs no genuine
+//                                                          frame: the next genuine one is ok.
 // Rejections never refresh the timeout, so a sender that repeats one frame forever, or
 // whose frames all fail the CRC, times out like a silent one and stays timed out. A sender
 // whose every frame jumps the counter (wrong_sequence) gets one frame accepted per timeout
@@ -118,7 +121,7 @@ class E2eReceiver {
 
   [[nodiscard]] const E2eCounters& counters() const noexcept { return counters_; }
   [[nodiscard]] const E2eReceiverConfig& config() const noexcept { return config_; }
-  /// Counter of the last accepted (or adopted, after wrong_sequence) frame; 0 before any.
+  /// Counter of the last accepted frame; 0 before any.
   [[nodiscard]] std::uint8_t last_counter() const noexcept { return last_counter_; }
   [[nodiscard]] bool synchronised() const noexcept { return synchronised_; }
 
@@ -131,6 +134,9 @@ class E2eReceiver {
   bool ever_accepted_ = false;
   /// last_counter_ holds a counter seen since start or reset() (not just the initial 0).
   bool counter_remembered_ = false;
+  /// The last out-of-sequence counter, for the resynchronisation rule above.
+  std::uint8_t candidate_counter_ = 0;
+  bool candidate_valid_ = false;
 };
 
 }  // namespace hal::protocol

@@ -76,20 +76,31 @@ TEST(E2eReceiver, AGapWithinMaxDeltaCounterIsAcceptedAndCountedLost) {
   ASSERT_EQ(rx.check(frame(0), 0), E2eStatus::initial);
   EXPECT_EQ(rx.check(frame(2), 1), E2eStatus::ok_some_lost);    // 1 lost
   EXPECT_EQ(rx.check(frame(5), 2), E2eStatus::ok_some_lost);    // 2 lost
-  EXPECT_EQ(rx.check(frame(9), 3), E2eStatus::wrong_sequence);  // 3 lost, jump of 4 > 3
-  EXPECT_EQ(rx.check(frame(10), 4), E2eStatus::ok) << "the sequence resumes after the jump";
-  EXPECT_EQ(all(rx.counters()), (std::vector<std::uint32_t>{1, 2, 1, 0, 1, 0, 0, 6}));
+  EXPECT_EQ(rx.check(frame(9), 3), E2eStatus::wrong_sequence);  // jump of 4 > 3
+  EXPECT_EQ(rx.check(frame(10), 4), E2eStatus::initial) << "a second frame continuing the jump resyncs";
+  EXPECT_EQ(rx.check(frame(11), 5), E2eStatus::ok) << "and the sequence goes on from there";
+  EXPECT_EQ(all(rx.counters()), (std::vector<std::uint32_t>{1, 2, 2, 0, 1, 0, 0, 3}));
 }
 
 TEST(E2eReceiver, AnyGapIsAWrongSequenceWhenNoLossIsTolerated) {
   E2eReceiver rx = receiver(/*max_delta_counter=*/1);
   ASSERT_EQ(rx.check(frame(7), 0), E2eStatus::initial);
   EXPECT_EQ(rx.check(frame(9), 1), E2eStatus::wrong_sequence);
-  EXPECT_EQ(rx.counters().lost_frames, 1U);
   EXPECT_EQ(rx.check(frame(6), 2), E2eStatus::wrong_sequence) << "backwards = jump of 13";
-  EXPECT_EQ(rx.counters().lost_frames, 13U);
   EXPECT_EQ(rx.counters().wrong_sequence, 2U);
-  EXPECT_EQ(rx.check(frame(7), 3), E2eStatus::ok);
+  EXPECT_EQ(rx.counters().lost_frames, 0U) << "a rejected jump says nothing reliable about losses";
+  EXPECT_EQ(rx.check(frame(8), 3), E2eStatus::ok) << "the genuine sequence was never left";
+}
+
+TEST(E2eReceiver, AStaleReplayCostsNoGenuineFrame) {
+  E2eReceiver rx = receiver(/*max_delta_counter=*/3);
+  ASSERT_EQ(rx.check(frame(3), 0), E2eStatus::initial);
+  EXPECT_EQ(rx.check(frame(4), 1), E2eStatus::ok);
+  EXPECT_EQ(rx.check(frame(12), 1), E2eStatus::wrong_sequence) << "an old frame replayed";
+  EXPECT_EQ(rx.check(frame(5), 2), E2eStatus::ok) << "the genuine next frame is still in sequence";
+  EXPECT_EQ(rx.check(frame(4), 2), E2eStatus::wrong_sequence) << "a replay of the previous one";
+  EXPECT_EQ(rx.check(frame(6), 3), E2eStatus::ok);
+  EXPECT_EQ(rx.counters().wrong_sequence, 2U);
 }
 
 TEST(E2eReceiver, BadCrcIsRejectedWithoutTouchingTheSequence) {

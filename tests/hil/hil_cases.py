@@ -1,0 +1,214 @@
+#!/usr/bin/python3
+"""HIL tests: the controller firmware and the plant simulator as two processes on a real
+SocketCAN bus (vcan0), run inside tools/vcan-sandbox (user-mode Linux where the host kernel has
+no CAN). One case per call; exit status 0 = pass. Registered in ctest by tests/hil/CMakeLists.txt.
+
+    hil_cases.py --bin BUILD/bin --work DIR CASE
+
+Cases: lockstep-homogeneous, lockstep-bilayered   (equal to excavator-sim to 1e-9 rad, paper's table)
+       realtime-homogeneous, realtime-bilayered   (paper's table, no sample deadline missed)
+       kill-plant        (controller in safe hold by its third tick without sensor frames)
+       kill-controller   (plant's valves closed within 20 of its subintervals)
+       bad-frames        (bad CRC, stale counter and foreign IDs rejected and counted; table met)
+"""
+import argparse
+import csv
+import json
+import os
+import re
+import shutil
+import socket
+import struct
+import subprocess
+import sys
+import time
+
+ROOT = os.path.realpath(os.path.join(os.path.dirname(__file__), "..", ".."))
+RUN_ON_BUS = os.path.join(ROOT, "tools", "hil", "run-on-bus")
+PAPER = {"homogeneous": [1.0825e-4, 6.2551e-4, 7.5729e-5], "bilayered": [6.8592e-5, 5.9203e-4, 7.2126e-5]}
+SUMMARY_KEYS = ["scenario", "samples", "sample_period_s", "subinterval_s", "reduced_model",
+                "error_norm_over_n_rad", "paper_error_norm_over_n_rad", "max_abs_error_rad",
+                "max_tip_error_m", "soil_volume_m3", "max_abs_cylinder_force_N",
+                "heap_allocations_in_loop", "loop"]
+LOOP_KEYS = ["ticks", "wakeup_latency_us", "compute_us", "subinterval_overruns", "sample_deadline_misses"]
+CANDUMP_LINE = re.compile(r"^\(\d{10}\.\d{6}\) vcan0 [0-9A-F]{3}#(?:[0-9A-F]{2}){0,8}$")
+IFACE = os.environ.get("VCAN_SANDBOX_IFACE", "vcan0")
+
+
+class Failure(Exception):
+    pass
+
+
+def check(condition, message):
+    if not condition:
+        raise Failure(message)
+    print("  ok:", message)
+
+
+def run_dig(args, out, mode, scenario, during=None, expect_status=0):
+    env = dict(os.environ)
+    if during:
+        env["RUN_ON_BUS_DURING"] = during
+    shutil.rmtree(out, ignore_errors=True)
+    started = time.monotonic()
+    status = subprocess.call([RUN_ON_BUS, args.bin, out, mode, scenario], env=env)
+    print(f"  run-on-bus {mode} {scenario}: status {status} after {time.monotonic() - started:.1f} s")
+    check(status == expect_status, f"run-on-bus exits {expect_status} (got {status})")
+
+
+def report(args, out, mode, scenario):
+    status = subprocess.call([os.path.join(args.bin, "excavator-hil-report"), "--run", out, "--mode", mode,
+                              "--scenario", scenario])
+    check(status == 0, "excavator-hil-report builds summary.json and trajectory.csv")
+    with open(os.path.join(out, "summary.json")) as f:
+        return json.load(f)
+
+
+def load(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def check_summary(summary, scenario):
+    check(list(summary) == SUMMARY_KEYS, "summary.json has excavator-sim's keys plus 'loop', in order")
+    check(list(summary["loop"]) == LOOP_KEYS, "the loop object has exactly the issue's keys")
+    for key in ("wakeup_latency_us", "compute_us"):
+        check(list(summary["loop"][key]) == ["p50", "p99", "max"], f"loop.{key} has p50, p99, max")
+    errors = summary["error_norm_over_n_rad"]
+    for i, (e, p) in enumerate(zip(errors, PAPER[scenario])):
+        check(e <= p, f"theta{i + 2}: ||e||2/N = {e:.4e} rad <= paper {p:.4e}")
+    check(summary["heap_allocations_in_loop"] == 0, "no heap allocation in the controller's loop")
+
+
+def check_bus_log(out):
+    path = os.path.join(out, "bus.log")
+    with open(path) as f:
+        lines = f.read().splitlines()
+    bad = [line for line in lines if not CANDUMP_LINE.match(line)]
+    check(not bad, f"all {len(lines)} lines of bus.log are candump -L lines" + (f" (first bad: {bad[0]!r})" if bad else ""))
+    ids = {line.split()[2].split("#")[0] for line in lines}
+    check({"080", "100", "181", "182", "183", "710", "711"} <= ids, f"every message of the DBC is on the bus ({sorted(ids)})")
+    stamps = [float(line[1:18]) for line in lines]
+    check(all(a <= b for a, b in zip(stamps, stamps[1:])), "timestamps never go backwards")
+    return lines
+
+
+def case_lockstep(args, scenario):
+    out = os.path.join(args.work, f"lockstep-{scenario}")
+    run_dig(args, out, "lockstep", scenario)
+    summary = report(args, out, "lockstep", scenario)
+    check_summary(summary, scenario)
+    lines = check_bus_log(out)
+    # 2191 subintervals of 3 sensor frames and one SYNC each, commands every 10: ~9000 frames.
+    check(len(lines) >= 4 * 2190, f"bus.log holds the whole dig ({len(lines)} frames)")
+    sim_out = os.path.join(args.work, f"sim-{scenario}")
+    status = subprocess.call([os.path.join(args.bin, "excavator-sim"), "--scenario", scenario, "--out", sim_out, "--quiet"])
+    check(status == 0, "excavator-sim runs the same dig in one process")
+    with open(os.path.join(sim_out, "trajectory.csv")) as f:
+        sim_rows = list(csv.DictReader(f))
+    with open(os.path.join(out, "trajectory.csv")) as f:
+        hil_rows = list(csv.DictReader(f))
+    check(len(sim_rows) == len(hil_rows) == 200, "both logged the 200 samples")
+    worst = max(abs(float(a[k]) - float(b[k])) for a, b in zip(sim_rows, hil_rows) for k in ("theta2", "theta3", "theta4"))
+    check(worst <= 1e-9, f"joint angles over the bus equal excavator-sim's (largest difference {worst:.3e} rad <= 1e-9)")
+    sim_summary = load(os.path.join(sim_out, "summary.json"))
+    for i in range(3):
+        d = abs(sim_summary["error_norm_over_n_rad"][i] - summary["error_norm_over_n_rad"][i])
+        check(d <= 1e-9, f"theta{i + 2}: ||e||2/N differs from excavator-sim's by {d:.3e} rad")
+
+
+def case_realtime(args, scenario):
+    out = os.path.join(args.work, f"realtime-{scenario}")
+    run_dig(args, out, "realtime", scenario)
+    summary = report(args, out, "realtime", scenario)
+    check_summary(summary, scenario)
+    check_bus_log(out)
+    loop = summary["loop"]
+    check(loop["sample_deadline_misses"] == 0, "no control output was sent later than its 0.01 s sample")
+    print(f"  note: {loop['subinterval_overruns']} subinterval overruns (reported, not failed), wake-up latency "
+          f"p50 {loop['wakeup_latency_us']['p50']} us, p99 {loop['wakeup_latency_us']['p99']} us")
+
+
+def killer(name, delay_s):
+    return f"{os.path.join(ROOT, 'tests', 'hil', 'kill-after')} {delay_s} {name}"
+
+
+def case_kill_plant(args):
+    out = os.path.join(args.work, "kill-plant")
+    run_dig(args, out, "realtime", "homogeneous", during=killer("excavator-plant", 1.0), expect_status=3)
+    c = load(os.path.join(out, "controller.json"))
+    check(c["state"] == "safe_hold", "the controller ends in safe hold")
+    check(c["fault"] == "sensor_timeout", f"its fault is sensor_timeout (got {c['fault']})")
+    gap = c["fault_tick"] - c["last_complete_sensor_tick"]
+    on_schedule = gap - c["fault_catch_up_ticks"]
+    check(on_schedule <= 3, f"safe hold by its third tick without sensor frames ({on_schedule} on-schedule ticks, "
+                            f"{c['fault_catch_up_ticks']} caught-up ticks in between)")
+    lines = check_bus_log(out)
+    commands_after = [l for l in lines if " vcan0 100#" in l and float(l[1:18]) > 0]  # noqa: E741
+    check(len(commands_after) > 0, "commands were sent before the plant died")
+
+
+def case_kill_controller(args):
+    out = os.path.join(args.work, "kill-controller")
+    # run-on-bus reports the controller's status: killed by SIGKILL -> 137.
+    run_dig(args, out, "realtime", "homogeneous", during=killer("excavator-controller", 1.0), expect_status=137)
+    p = load(os.path.join(out, "plant.json"))
+    check(p["exit"] == "command_loss", f"the plant ends because commands stopped (got {p['exit']})")
+    check(p["lock_reason"] == "command_timeout", "it closed its valves on the command timeout")
+    steps = p["subintervals_from_last_command_to_lock"]
+    check(steps <= 20, f"valves closed {steps} subintervals after the last command (<= 20; "
+                       f"{p['on_schedule_subintervals_without_command_at_lock']} on schedule)")
+    lines = check_bus_log(out)
+    locked = [l for l in lines if " vcan0 711#" in l and int(l.split("#")[1][3], 16) == 2]  # noqa: E741
+    check(len(locked) > 0, "the plant said so on the bus (PlantStatus state locked)")
+
+
+def case_bad_frames(args):
+    out = os.path.join(args.work, "bad-frames")
+    injector = f"/usr/bin/python3 {os.path.join(ROOT, 'tests', 'hil', 'inject_bad_frames.py')}"
+    run_dig(args, out, "lockstep", "homogeneous", during=injector)
+    with open(os.path.join(out, "during.out")) as f:
+        print("  injector:", f.read().strip())
+    summary = report(args, out, "lockstep", "homogeneous")
+    check_summary(summary, "homogeneous")
+    c = load(os.path.join(out, "controller.json"))["rejected_frames"]
+    p = load(os.path.join(out, "plant.json"))["rejected_frames"]
+    print(f"  controller rejected {c}; plant rejected {p}")
+    check(c["bad_crc"] > 0, "the controller rejected and counted frames with a bad CRC")
+    check(c["bad_counter"] > 0, "the controller rejected and counted frames with a stale counter")
+    check(c["foreign_id"] > 0, "the controller rejected and counted frames with a foreign ID")
+    check(p["bad_crc"] > 0, "the plant rejected and counted commands with a bad CRC")
+    check(p["foreign_id"] > 0, "the plant rejected and counted frames with a foreign ID")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--bin", required=True, help="the build's bin directory")
+    parser.add_argument("--work", required=True, help="a scratch directory for the runs' output")
+    parser.add_argument("case")
+    args = parser.parse_args()
+    args.bin = os.path.realpath(args.bin)
+    os.makedirs(args.work, exist_ok=True)
+    cases = {
+        "lockstep-homogeneous": lambda: case_lockstep(args, "homogeneous"),
+        "lockstep-bilayered": lambda: case_lockstep(args, "bilayered"),
+        "realtime-homogeneous": lambda: case_realtime(args, "homogeneous"),
+        "realtime-bilayered": lambda: case_realtime(args, "bilayered"),
+        "kill-plant": lambda: case_kill_plant(args),
+        "kill-controller": lambda: case_kill_controller(args),
+        "bad-frames": lambda: case_bad_frames(args),
+    }
+    if args.case not in cases:
+        parser.error(f"unknown case {args.case!r}; one of {', '.join(cases)}")
+    print(f"HIL case {args.case} on {IFACE}")
+    try:
+        cases[args.case]()
+    except Failure as e:
+        print("FAILED:", e)
+        return 1
+    print("PASSED")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
