@@ -9,6 +9,6 @@ add_library(excavator_hal_os STATIC os/monotonic_clock.cpp os/realtime_process.c
 target_link_libraries(excavator_hal_os PUBLIC excavator_firmware excavator_plant)
 excavator_target_defaults(excavator_hal_os)
 
-add_library(excavator_hal_link STATIC link/controller_link.cpp link/plant_link.cpp link/link_support.cpp link/bus_round_trip.cpp)
+add_library(excavator_hal_link STATIC link/controller_link.cpp link/plant_link.cpp link/link_support.cpp link/bus_round_trip.cpp link/frame_packing.cpp)
 target_link_libraries(excavator_hal_link PUBLIC excavator_protocol excavator_can excavator_firmware excavator_plant)
 excavator_target_defaults(excavator_hal_link)

@@ -14,6 +14,7 @@
 #include "plant_sim/plant_node.hpp"
 #include "tools/common/command_line.hpp"
 #include "tools/common/config_file.hpp"
+#include "tools/common/dig_options.hpp"
 #include "tools/hil/hil_support.hpp"
 
 namespace {
@@ -53,23 +54,12 @@ int main(int argc, char** argv) {
       std::cout << kUsage;
       return 0;
     }
-    if (!cli.positional().empty()) throw tools::UsageError("unexpected argument '" + cli.positional().front() + "'");
-    const std::string mode_name = cli.value_or("mode", "realtime");
-    if (mode_name != "realtime" && mode_name != "lockstep") {
-      throw tools::UsageError("--mode must be realtime or lockstep (got '" + mode_name + "')");
-    }
-    config::Scenario scenario = config::Scenario::homogeneous;
-    const std::string scenario_name = cli.value_or("scenario", "homogeneous");
-    if (!config::parse_scenario(scenario_name.c_str(), scenario)) {
-      throw tools::UsageError("--scenario must be homogeneous, bilayered or free (got '" + scenario_name + "')");
-    }
-    int fifo_priority = 0;
-    if (const auto p = cli.number("fifo-priority")) {
-      if (*p < 1 || *p > 99 || *p != static_cast<int>(*p)) throw tools::UsageError("--fifo-priority must be 1..99");
-      fifo_priority = static_cast<int>(*p);
-    }
-    std::optional<std::filesystem::path> config_file;
-    if (const auto c = cli.value("config")) config_file = *c;
+    const tools::BusProgramOptions options = tools::bus_program_options(cli);
+    const std::string& mode_name = options.mode;
+    const config::Scenario scenario = options.scenario;
+    const std::string scenario_name = config::to_string(scenario);
+    const int fifo_priority = options.fifo_priority;
+    const std::optional<std::filesystem::path>& config_file = options.config_file;
     const config::DigConfiguration cfg = tools::load_dig_configuration(config_file);
 
     // The machine starts where the plan starts, at rest, as in excavator-sim.
@@ -101,7 +91,7 @@ int main(int argc, char** argv) {
     std::vector<plant::PlantStepRecord> log_storage(settings.max_steps + 2);
     plant::PlantLog log(log_storage);
 
-    const std::string iface = cli.value_or("can", "vcan0");
+    const std::string& iface = options.iface;
     std::unique_ptr<hal::can::SocketCanBus> bus = tools::open_bus(iface, hal::link::kPlantListensTo);
     hal::os::MonotonicClock clock;
     hal::link::PlantLink link(*bus, clock);

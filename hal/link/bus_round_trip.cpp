@@ -1,5 +1,6 @@
 #include "hal/link/bus_round_trip.hpp"
 
+#include "hal/link/frame_packing.hpp"
 #include "hal/protocol/excavator_messages.hpp"
 
 namespace hal::link {
@@ -19,30 +20,20 @@ bool through_codec(const Message& in, Message& out) {
 }  // namespace
 
 bool round_trip_sensors(const excavator::plant::PlantSensors& sensors, excavator::control::SensorReading& out) {
-  protocol::EncoderBoomArm boom_arm;
-  boom_arm.theta2_rad = sensors.theta_rad(0);
-  boom_arm.theta3_rad = sensors.theta_rad(1);
-  protocol::EncoderBucket bucket;
-  bucket.theta4_rad = sensors.theta_rad(2);
-  protocol::BucketForce force;
-  force.force_tangential_N = sensors.bucket_force.tangential_N;
-  force.force_normal_N = sensors.bucket_force.normal_N;
-  if (!through_codec(boom_arm, boom_arm) || !through_codec(bucket, bucket) || !through_codec(force, force)) {
+  SensorMessages m = to_messages(sensors);
+  if (!through_codec(m.boom_arm, m.boom_arm) || !through_codec(m.bucket, m.bucket) || !through_codec(m.force, m.force)) {
     return false;
   }
-  out.theta_rad << boom_arm.theta2_rad, boom_arm.theta3_rad, bucket.theta4_rad;
-  out.bucket_force.tangential_N = force.force_tangential_N;
-  out.bucket_force.normal_N = force.force_normal_N;
+  out.theta_rad << m.boom_arm.theta2_rad, m.boom_arm.theta3_rad, m.bucket.theta4_rad;
+  out.bucket_force.tangential_N = m.force.force_tangential_N;
+  out.bucket_force.normal_N = m.force.force_normal_N;
   return true;
 }
 
 bool round_trip_command(const excavator::model::CylinderForces& command_N, excavator::model::CylinderForces& out_N) {
-  protocol::CylinderCommand msg;
-  msg.boom_force_setpoint_N = command_N(0);
-  msg.arm_force_setpoint_N = command_N(1);
-  msg.bucket_force_setpoint_N = command_N(2);
+  protocol::CylinderCommand msg = to_message(command_N);
   if (!through_codec(msg, msg)) return false;
-  out_N << msg.boom_force_setpoint_N, msg.arm_force_setpoint_N, msg.bucket_force_setpoint_N;
+  out_N = from_message(msg);
   return true;
 }
 

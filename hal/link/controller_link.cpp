@@ -1,5 +1,6 @@
 #include "hal/link/controller_link.hpp"
 
+#include "hal/link/frame_packing.hpp"
 #include "hal/link/protocol_ids.hpp"
 
 namespace hal::link {
@@ -8,13 +9,6 @@ namespace {
 
 using excavator::app::FaultCode;
 using excavator::app::PlantState;
-
-bool in_blocks(std::uint16_t id) {
-  for (const IdBlock& b : kControllerListensTo) {
-    if (id >= b.first && id <= b.last) return true;
-  }
-  return false;
-}
 
 }  // namespace
 
@@ -108,7 +102,7 @@ bool ControllerLink::next_frame(can::CanFrame& frame) { return bus_.receive(fram
 void ControllerLink::drain() {
   can::CanFrame frame;
   while (next_frame(frame)) {
-    if (in_blocks(frame.id)) {
+    if (in_blocks(kControllerListensTo, frame.id)) {
       accept(frame);
     } else {
       count(rejections_.foreign_id);
@@ -126,7 +120,7 @@ excavator::app::SensorSetStatus ControllerLink::read_next_sensor_set(excavator::
   can::CanFrame frame;
   for (;;) {
     if (next_frame(frame)) {
-      if (!in_blocks(frame.id)) {
+      if (!in_blocks(kControllerListensTo, frame.id)) {
         count(rejections_.foreign_id);
         continue;
       }
@@ -180,28 +174,8 @@ void ControllerLink::hand_over(excavator::app::SensorSnapshot& out) {
   pending_.last_rejection = FaultCode::none;
 }
 
-template <typename Message>
-void ControllerLink::transmit(const Message& msg, std::uint8_t& counter) {
-  const protocol::PackedFrame packed = protocol::pack(msg, counter);
-  if (!packed.result.ok()) {
-    ++sends_.unencodable;
-    return;
-  }
-  counter = protocol::e2e_next_counter(counter);
-  const can::CanFrame frame = can::make_frame(static_cast<std::uint16_t>(packed.id), packed.payload());
-  if (bus_.send(frame) == can::SendStatus::ok) {
-    ++sends_.sent;
-  } else {
-    ++sends_.bus_refused;
-  }
-}
-
 void ControllerLink::send_command(const excavator::model::CylinderForces& command_N) {
-  protocol::CylinderCommand msg;
-  msg.boom_force_setpoint_N = command_N(0);
-  msg.arm_force_setpoint_N = command_N(1);
-  msg.bucket_force_setpoint_N = command_N(2);
-  transmit(msg, command_counter_);
+  send_message(bus_, to_message(command_N), command_counter_, sends_);
 }
 
 void ControllerLink::send_syncs(std::uint32_t first_tick, std::uint32_t last_tick) {
@@ -211,13 +185,7 @@ void ControllerLink::send_syncs(std::uint32_t first_tick, std::uint32_t last_tic
   for (std::uint32_t tick = first_tick; tick <= last_tick && ready < kMaxBurst; ++tick) {
     protocol::Sync msg;
     msg.tick = tick;
-    const protocol::PackedFrame packed = protocol::pack(msg, sync_counter_);
-    if (!packed.result.ok()) {
-      ++sends_.unencodable;
-      continue;
-    }
-    sync_counter_ = protocol::e2e_next_counter(sync_counter_);
-    frames[ready++] = can::make_frame(static_cast<std::uint16_t>(packed.id), packed.payload());
+    if (pack_frame(msg, sync_counter_, frames[ready], sends_)) ++ready;
   }
   const std::size_t sent = bus_.send_many(std::span<const can::CanFrame>(frames.data(), ready));
   sends_.sent += sent;
@@ -228,10 +196,10 @@ void ControllerLink::send_status(const excavator::app::ControllerStatusReport& s
   protocol::ControllerStatus msg;
   msg.controller_state = static_cast<protocol::ControllerState>(status.state);
   msg.fault_code = static_cast<protocol::FaultCode>(status.fault);
-  msg.rejected_frames = static_cast<std::uint16_t>(status.rejected_frames > 0xFFFFU ? 0xFFFFU : status.rejected_frames);
-  msg.lost_frames = static_cast<std::uint16_t>(status.lost_frames > 0xFFFFU ? 0xFFFFU : status.lost_frames);
-  msg.cycle_overruns = static_cast<std::uint8_t>(status.cycle_overruns > 0xFFU ? 0xFFU : status.cycle_overruns);
-  transmit(msg, status_counter_);
+  msg.rejected_frames = saturate_u16(status.rejected_frames);
+  msg.lost_frames = saturate_u16(status.lost_frames);
+  msg.cycle_overruns = saturate_u8(status.cycle_overruns);
+  send_message(bus_, msg, status_counter_, sends_);
 }
 
 }  // namespace hal::link

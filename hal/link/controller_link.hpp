@@ -16,15 +16,11 @@
 #include "hal/can/can_bus.hpp"
 #include "hal/protocol/excavator_messages.hpp"
 #include "hal/protocol/message_receiver.hpp"
+#include "hal/link/frame_packing.hpp"
 #include "hal/link/receive_verdict.hpp"
 
 namespace hal::link {
 
-struct SendCounters {
-  std::uint64_t sent = 0;
-  std::uint64_t unencodable = 0;  ///< not sent: a value the DBC cannot carry
-  std::uint64_t bus_refused = 0;  ///< not sent: the bus refused (tx buffer full, bus-off, …)
-};
 
 class ControllerLink final : public excavator::app::ControllerIo {
  public:
@@ -49,8 +45,6 @@ class ControllerLink final : public excavator::app::ControllerIo {
   void stage(std::uint8_t counter);
   void commit();
   void accept(const can::CanFrame& frame);
-  template <typename Message>
-  void transmit(const Message& msg, std::uint8_t& counter);
 
   can::CanBus& bus_;
   excavator::app::LoopClock& clock_;

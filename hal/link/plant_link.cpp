@@ -1,5 +1,6 @@
 #include "hal/link/plant_link.hpp"
 
+#include "hal/link/frame_packing.hpp"
 #include "hal/link/protocol_ids.hpp"
 
 namespace hal::link {
@@ -8,13 +9,6 @@ namespace {
 
 using excavator::app::ControllerState;
 using excavator::app::FaultCode;
-
-bool in_blocks(std::uint16_t id) {
-  for (const IdBlock& b : kPlantListensTo) {
-    if (id >= b.first && id <= b.last) return true;
-  }
-  return false;
-}
 
 }  // namespace
 
@@ -30,7 +24,7 @@ void PlantLink::accept(const can::CanFrame& frame, excavator::plant::PlantInputs
       verdict = classify(r, rejections_);
       if (verdict == FaultCode::none) {
         out.command_received = true;
-        out.command_N << r.msg.boom_force_setpoint_N, r.msg.arm_force_setpoint_N, r.msg.bucket_force_setpoint_N;
+        out.command_N = from_message(r.msg);
       }
       break;
     }
@@ -63,7 +57,7 @@ void PlantLink::drain(excavator::plant::PlantInputs& out) {
   out = excavator::plant::PlantInputs{};
   can::CanFrame frame;
   while (bus_.receive(frame) == can::ReceiveStatus::frame) {
-    if (in_blocks(frame.id)) {
+    if (in_blocks(kPlantListensTo, frame.id)) {
       accept(frame, out);
     } else {
       count(rejections_.foreign_id);
@@ -91,43 +85,19 @@ bool PlantLink::wait_for_input(std::int64_t deadline_ns) {
   }
 }
 
-template <typename Message>
-void PlantLink::transmit(const Message& msg, std::uint8_t& counter) {
-  const protocol::PackedFrame packed = protocol::pack(msg, counter);
-  if (!packed.result.ok()) {
-    ++sends_.unencodable;
-    return;
-  }
-  counter = protocol::e2e_next_counter(counter);
-  const can::CanFrame frame = can::make_frame(static_cast<std::uint16_t>(packed.id), packed.payload());
-  if (bus_.send(frame) == can::SendStatus::ok) {
-    ++sends_.sent;
-  } else {
-    ++sends_.bus_refused;
-  }
-}
-
 void PlantLink::send_sensors(const excavator::plant::PlantSensors& sensors, std::uint64_t subinterval) {
-  protocol::EncoderBoomArm boom_arm;
-  boom_arm.theta2_rad = sensors.theta_rad(0);
-  boom_arm.theta3_rad = sensors.theta_rad(1);
-  protocol::EncoderBucket bucket;
-  bucket.theta4_rad = sensors.theta_rad(2);
-  protocol::BucketForce force;
-  force.force_tangential_N = sensors.bucket_force.tangential_N;
-  force.force_normal_N = sensors.bucket_force.normal_N;
-  // Queued: one bus call per flush (one system call on SocketCAN). Boom/arm last: the
-  // controller's subinterval count follows the boom/arm frame, and a set is complete with it.
+  const SensorMessages m = to_messages(sensors);
   if (queued_ + 3 > kQueueFrames) flush();
   // One counter for the three frames of a subinterval: each message's counter still steps
   // by one per frame, and the receiver assembles a set from frames with equal counters.
+  // Boom/arm last; queued, so that one bus call (one system call on SocketCAN) sends a flush.
   const auto counter = static_cast<std::uint8_t>(subinterval % protocol::kE2eCounterModulo);
   std::uint8_t c = counter;
-  if (pack_into(bucket, c, queue_[queued_])) ++queued_;
+  if (pack_frame(m.bucket, c, queue_[queued_], sends_)) ++queued_;
   c = counter;
-  if (pack_into(force, c, queue_[queued_])) ++queued_;
+  if (pack_frame(m.force, c, queue_[queued_], sends_)) ++queued_;
   c = counter;
-  if (pack_into(boom_arm, c, queue_[queued_])) ++queued_;
+  if (pack_frame(m.boom_arm, c, queue_[queued_], sends_)) ++queued_;
 }
 
 void PlantLink::flush() {
@@ -138,27 +108,16 @@ void PlantLink::flush() {
   queued_ = 0;
 }
 
-template <typename Message>
-bool PlantLink::pack_into(const Message& msg, std::uint8_t& counter, can::CanFrame& frame) {
-  const protocol::PackedFrame packed = protocol::pack(msg, counter);
-  if (!packed.result.ok()) {
-    ++sends_.unencodable;
-    return false;
-  }
-  counter = protocol::e2e_next_counter(counter);
-  frame = can::make_frame(static_cast<std::uint16_t>(packed.id), packed.payload());
-  return true;
-}
 
 void PlantLink::send_status(const excavator::plant::PlantStatusReport& status) {
   flush();  // keeps the order: sensors queued before this status go out before it
   protocol::PlantStatus msg;
   msg.plant_state = static_cast<protocol::PlantState>(status.state);
   msg.fault_code = static_cast<protocol::FaultCode>(status.fault);
-  msg.rejected_frames = static_cast<std::uint16_t>(status.rejected_frames > 0xFFFFU ? 0xFFFFU : status.rejected_frames);
-  msg.lost_frames = static_cast<std::uint16_t>(status.lost_frames > 0xFFFFU ? 0xFFFFU : status.lost_frames);
-  msg.cycle_overruns = static_cast<std::uint8_t>(status.cycle_overruns > 0xFFU ? 0xFFU : status.cycle_overruns);
-  transmit(msg, status_counter_);
+  msg.rejected_frames = saturate_u16(status.rejected_frames);
+  msg.lost_frames = saturate_u16(status.lost_frames);
+  msg.cycle_overruns = saturate_u8(status.cycle_overruns);
+  send_message(bus_, msg, status_counter_, sends_);
 }
 
 }  // namespace hal::link

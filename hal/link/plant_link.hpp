@@ -5,8 +5,9 @@
 /// same encode policy. No allocation after construction.
 #include <cstdint>
 
+#include "firmware/app/controller_io.hpp"
 #include "hal/can/can_bus.hpp"
-#include "hal/link/controller_link.hpp"
+#include "hal/link/frame_packing.hpp"
 #include "hal/link/receive_verdict.hpp"
 #include "hal/protocol/excavator_messages.hpp"
 #include "hal/protocol/message_receiver.hpp"
@@ -29,11 +30,6 @@ class PlantLink final : public excavator::plant::PlantIo {
 
  private:
   void accept(const can::CanFrame& frame, excavator::plant::PlantInputs& out);
-  template <typename Message>
-  void transmit(const Message& msg, std::uint8_t& counter);
-  /// Packs with the next alive counter; false (counted) when the DBC cannot carry a value.
-  template <typename Message>
-  bool pack_into(const Message& msg, std::uint8_t& counter, can::CanFrame& frame);
 
   can::CanBus& bus_;
   excavator::app::LoopClock& clock_;

@@ -7,6 +7,7 @@
 /// subsystem's traffic and are filtered out.
 #include <array>
 #include <cstdint>
+#include <span>
 
 namespace hal::link {
 
@@ -17,6 +18,14 @@ struct IdBlock {
 
 inline constexpr std::array<IdBlock, 2> kControllerListensTo{{{0x180, 0x1FF}, {0x700, 0x7FF}}};
 inline constexpr std::array<IdBlock, 2> kPlantListensTo{{{0x080, 0x17F}, {0x700, 0x7FF}}};
+
+/// True if `id` lies in one of `blocks`.
+constexpr bool in_blocks(std::span<const IdBlock> blocks, std::uint16_t id) {
+  for (const IdBlock& b : blocks) {
+    if (id >= b.first && id <= b.last) return true;
+  }
+  return false;
+}
 
 /// Largest number of identifiers a listening set can hold.
 inline constexpr std::size_t kMaxListenedIds = 512;

@@ -4,6 +4,7 @@
 
 #include "tools/common/command_line.hpp"
 #include "tools/common/config_file.hpp"
+#include "tools/common/dig_options.hpp"
 #include "tools/common/dig_report.hpp"
 #include "tools/excavator_sim/simulation.hpp"
 
@@ -41,14 +42,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (!cli.positional().empty()) throw tools::UsageError("unexpected argument '" + cli.positional().front() + "'");
-    config::Scenario scenario = config::Scenario::homogeneous;
-    const std::string scenario_name = cli.value_or("scenario", "homogeneous");
-    if (!config::parse_scenario(scenario_name.c_str(), scenario)) {
-      throw tools::UsageError("--scenario must be homogeneous, bilayered or free (got '" + scenario_name + "')");
-    }
-    std::optional<std::filesystem::path> config_file;
-    if (const auto c = cli.value("config")) config_file = *c;
-    config::DigConfiguration cfg = tools::load_dig_configuration(config_file);
+    const config::Scenario scenario = tools::scenario_option(cli);
+    config::DigConfiguration cfg = tools::load_dig_configuration(tools::config_option(cli));
     if (cli.flag("reduced-model")) cfg.controller.reduced_model = true;
 
     const tools::SimulationRun run = tools::run_simulation(cfg, scenario);

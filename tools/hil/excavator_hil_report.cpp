@@ -15,6 +15,7 @@
 #include "firmware/control/desired_trajectory.hpp"
 #include "tools/common/command_line.hpp"
 #include "tools/common/config_file.hpp"
+#include "tools/common/dig_options.hpp"
 #include "tools/common/dig_report.hpp"
 #include "tools/common/paper_reference.hpp"
 #include "tools/hil/hil_support.hpp"
@@ -76,16 +77,9 @@ int main(int argc, char** argv) {
     if (!cli.positional().empty()) throw tools::UsageError("unexpected argument '" + cli.positional().front() + "'");
     const auto run_dir = cli.value("run");
     if (!run_dir) throw tools::UsageError("--run DIR is required");
-    const std::string mode = cli.value_or("mode", "realtime");
-    if (mode != "realtime" && mode != "lockstep") throw tools::UsageError("--mode must be realtime or lockstep");
-    config::Scenario scenario = config::Scenario::homogeneous;
-    const std::string scenario_name = cli.value_or("scenario", "homogeneous");
-    if (!config::parse_scenario(scenario_name.c_str(), scenario)) {
-      throw tools::UsageError("--scenario must be homogeneous, bilayered or free (got '" + scenario_name + "')");
-    }
-    std::optional<std::filesystem::path> config_file;
-    if (const auto c = cli.value("config")) config_file = *c;
-    config::DigConfiguration cfg = tools::load_dig_configuration(config_file);
+    const std::string mode = tools::mode_option(cli);
+    const config::Scenario scenario = tools::scenario_option(cli);
+    config::DigConfiguration cfg = tools::load_dig_configuration(tools::config_option(cli));
     if (cli.flag("reduced-model")) cfg.controller.reduced_model = true;
 
     auto plan = std::make_unique<control::DesiredTrajectory>();

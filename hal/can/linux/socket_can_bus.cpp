@@ -192,7 +192,10 @@ Result<SocketCanBus, SocketCanOpenError> SocketCanBus::open(std::string_view int
   if (set_option(fd, SOL_SOCKET, SO_RXQ_OVFL, enable) < 0) {
     return system_failure("setsockopt(SO_RXQ_OVFL)", name, errno);
   }
+  // SO_RCVBUF is capped by net.core.rmem_max (about 200 kB, some 200 CAN frames); a process
+  // with CAP_NET_ADMIN may go beyond it with SO_RCVBUFFORCE, which is tried first.
   if (options.receive_buffer_bytes > 0 &&
+      set_option(fd, SOL_SOCKET, SO_RCVBUFFORCE, options.receive_buffer_bytes) < 0 &&
       set_option(fd, SOL_SOCKET, SO_RCVBUF, options.receive_buffer_bytes) < 0) {
     return system_failure("setsockopt(SO_RCVBUF)", name, errno);
   }

@@ -12,6 +12,12 @@
 // with the default 500). Output, one line per call: name, median, min and max over the batches
 // of the cost per call in microseconds (machine-readable: "name median_us min_us max_us").
 //
+// The last two lines are round trips between two processes (one byte over a pipe, one CAN frame
+// each way over IFACE), timed in batches of a tenth as many: each is two writes, two blocking
+// reads and two switches between the processes, the pattern of one lockstep exchange between
+// excavator-controller and excavator-plant. Round trip minus four system calls, halved, is the
+// cost of one switch between processes, which under UML is a switch of host processes.
+//
 // Usage: syscall_cost [--iface IFACE] [--batches N] [--calls-per-batch N]
 //   Without a CAN interface (the host here has no CAN) the CAN calls are reported as "n/a".
 
@@ -22,7 +28,10 @@
 #include <sys/ioctl.h>
 #include <sys/socket.h>
 #include <sys/syscall.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <csignal>
 
 #include <algorithm>
 #include <array>
@@ -49,14 +58,14 @@ double monotonic_us() {
 }
 
 // Median, min and max per-call cost over the batches, in microseconds.
-void time_call(const char* name, const Options& opt, const std::function<void()>& call) {
+void time_call(const char* name, const Options& opt, const std::function<void()>& call, int calls_per_batch) {
   std::vector<double> per_call_us;
   per_call_us.reserve(static_cast<std::size_t>(opt.batches));
   call();  // first touch (page faults, lazy binding) outside the measurement
   for (int b = 0; b < opt.batches; ++b) {
     const double start_us = monotonic_us();
-    for (int i = 0; i < opt.calls_per_batch; ++i) call();
-    per_call_us.push_back((monotonic_us() - start_us) / opt.calls_per_batch);
+    for (int i = 0; i < calls_per_batch; ++i) call();
+    per_call_us.push_back((monotonic_us() - start_us) / calls_per_batch);
   }
   std::sort(per_call_us.begin(), per_call_us.end());
   const std::size_t n = per_call_us.size();
@@ -64,12 +73,52 @@ void time_call(const char* name, const Options& opt, const std::function<void()>
   std::printf("%-32s %10.3f %10.3f %10.3f\n", name, median, per_call_us.front(), per_call_us.back());
 }
 
+void time_call(const char* name, const Options& opt, const std::function<void()>& call) {
+  time_call(name, opt, call, opt.calls_per_batch);
+}
+
+// A child process that answers every message with one of its own until it is killed; the
+// parent's `round_trip` sends one and waits for the answer.
+struct Echo {
+  pid_t child = -1;
+  ~Echo() {
+    if (child > 0) {
+      kill(child, SIGKILL);
+      waitpid(child, nullptr, 0);
+    }
+  }
+};
+
+void time_pipe_round_trip(const Options& opt) {
+  int to_child[2];
+  int to_parent[2];
+  if (pipe(to_child) < 0 || pipe(to_parent) < 0) {
+    std::printf("%-32s %10s\n", "pipe round trip (2 processes)", "n/a");
+    return;
+  }
+  Echo echo;
+  echo.child = fork();
+  if (echo.child == 0) {
+    char byte = 0;
+    while (read(to_child[0], &byte, 1) == 1 && write(to_parent[1], &byte, 1) == 1) {
+    }
+    _exit(0);
+  }
+  char byte = 1;
+  time_call("pipe round trip (2 processes)", opt,
+            [&] {
+              if (write(to_child[1], &byte, 1) != 1 || read(to_parent[0], &byte, 1) != 1) std::exit(1);
+            },
+            std::max(1, opt.calls_per_batch / 10));
+}
+
 void not_available(const char* name, const char* why) { std::printf("%-32s %10s %10s %10s  (%s)\n", name, "n/a", "n/a", "n/a", why); }
 
 // A raw CAN socket on IFACE, or -1. `receive_nothing` installs an empty filter list, so the
 // socket never queues a frame: recvmmsg and ppoll on it measure the empty-queue path the
 // loops take when they drain a socket.
-int open_can(const std::string& iface, bool receive_nothing) {
+// `only_id` >= 0: receive that one ID only.
+int open_can(const std::string& iface, bool receive_nothing, int only_id = -1) {
   const int fd = socket(PF_CAN, SOCK_RAW, CAN_RAW);
   if (fd < 0) return -1;
   ifreq request{};
@@ -81,6 +130,13 @@ int open_can(const std::string& iface, bool receive_nothing) {
   if (receive_nothing && setsockopt(fd, SOL_CAN_RAW, CAN_RAW_FILTER, nullptr, 0) < 0) {
     close(fd);
     return -1;
+  }
+  if (only_id >= 0) {
+    const can_filter filter{static_cast<canid_t>(only_id), CAN_SFF_MASK};
+    if (setsockopt(fd, SOL_CAN_RAW, CAN_RAW_FILTER, &filter, sizeof filter) < 0) {
+      close(fd);
+      return -1;
+    }
   }
   sockaddr_can address{};
   address.can_family = AF_CAN;
@@ -126,6 +182,7 @@ int main(int argc, char** argv) {
   });
   // getppid through syscall(2): never cached or answered in user space, the bare trap cost.
   time_call("getppid", opt, [&] { sink = sink + syscall(SYS_getppid); });
+  time_pipe_round_trip(opt);
 
   const int tx = open_can(opt.iface, false);
   const int rx = open_can(opt.iface, true);
@@ -135,6 +192,7 @@ int main(int argc, char** argv) {
     not_available("sendmmsg(10 CAN frames)", why);
     not_available("recvmmsg(empty queue)", why);
     not_available("ppoll(timeout 0)", why);
+    not_available("vcan round trip (2 processes)", why);
     return 0;
   }
   can_frame frame{};
@@ -171,5 +229,34 @@ int main(int argc, char** argv) {
   time_call("ppoll(timeout 0)", opt, [&] { sink = sink + ppoll(&descriptor, 1, &zero, nullptr); });
   close(tx);
   close(rx);
+
+  // IDs 0x7F0 (to the child) and 0x7F1 (back), outside hal/excavator.dbc; blocking reads.
+  const int parent_fd = open_can(opt.iface, false, 0x7F1);
+  const int child_fd = open_can(opt.iface, false, 0x7F0);
+  if (parent_fd < 0 || child_fd < 0) {
+    not_available("vcan round trip (2 processes)", "cannot open the CAN sockets");
+    return 0;
+  }
+  Echo echo;
+  echo.child = fork();
+  if (echo.child == 0) {
+    can_frame message{};
+    while (recv(child_fd, &message, sizeof message, 0) == static_cast<ssize_t>(sizeof message)) {
+      message.can_id = 0x7F1;
+      if (send(child_fd, &message, sizeof message, 0) != static_cast<ssize_t>(sizeof message)) break;
+    }
+    _exit(0);
+  }
+  can_frame ping{};
+  ping.len = 8;
+  time_call("vcan round trip (2 processes)", opt,
+            [&] {
+              ping.can_id = 0x7F0;
+              if (send(parent_fd, &ping, sizeof ping, 0) != static_cast<ssize_t>(sizeof ping) ||
+                  recv(parent_fd, &ping, sizeof ping, 0) != static_cast<ssize_t>(sizeof ping)) {
+                std::exit(1);
+              }
+            },
+            std::max(1, opt.calls_per_batch / 10));
   return 0;
 }
