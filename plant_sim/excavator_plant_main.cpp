@@ -88,7 +88,8 @@ int main(int argc, char** argv) {
         static_cast<std::size_t>(cfg.timing.subintervals_per_sample());
     // Real time also runs while the controller starts up: allow for its whole wait.
     settings.max_steps = 2 * stroke_steps + static_cast<std::uint64_t>(std::llround(cfg.runtime.plant_wait_timeout_s / subinterval_s));
-    std::vector<plant::PlantStepRecord> log_storage(settings.max_steps + 2);
+    // max_steps is a few thousand subintervals: it fits std::size_t on the 32-bit targets too.
+    std::vector<plant::PlantStepRecord> log_storage(static_cast<std::size_t>(settings.max_steps + 2));
     plant::PlantLog log(log_storage);
 
     const std::string& iface = options.iface;

@@ -87,24 +87,28 @@ std::uint64_t run_lockstep(const LoopSettings& s, LoopClock& clock, ControllerIo
     bool answered = false;
     bool plant_moved_on = false;
     if (active || waiting) {
-      const SensorSetStatus set = io.read_next_sensor_set(sensors, now_ns + s.lockstep_reply_timeout_ns, plant_tick);
+      // The whole burst has one deadline, counted from when it was asked for.
+      const SensorSetStatus set = io.read_next_sensor_set(sensors, requested_ns + s.lockstep_reply_timeout_ns, plant_tick);
       answered = set == SensorSetStatus::complete;
       // A skipped set (one of its frames rejected) still means the plant produced that
       // subinterval: the next tick reads the next one, so both sides stay in step.
       plant_moved_on = set != SensorSetStatus::timeout;
+      if (set == SensorSetStatus::timeout) now_ns = clock.now_ns();
     } else {
       io.read_sensors(sensors);
     }
-    // One clock read per tick (a system call on some targets); a second one on sample ticks.
-    now_ns = clock.now_ns();
+    // The clock is read on sample ticks only, not every tick (a clock read is a system call on
+    // some targets, ~40 µs inside user-mode Linux): the ticks between samples reuse it.
+    if (plant_tick % per_sample == 0) now_ns = clock.now_ns();
     const TickActions actions = app.on_tick(tick, sensors, now_ns);
     send_actions(actions, io, app, 0);
     if (actions.sample_tick) {
       const std::int64_t end_ns = clock.now_ns();
       app.on_command_sent(end_ns);
       stats.compute_us.record(static_cast<double>(end_ns - now_ns) / kNsPerUs);
+      now_ns = end_ns;
     }
-    if (answered && plant_tick % per_sample == 0) {
+    if (answered && actions.sample_tick) {
       stats.wakeup_latency_us.record(static_cast<double>(now_ns - requested_ns) / kNsPerUs);
     }
     ++stats.ticks;
@@ -112,7 +116,10 @@ std::uint64_t run_lockstep(const LoopSettings& s, LoopClock& clock, ControllerIo
     const bool now_active = after == ControllerState::hold || after == ControllerState::dig ||
                             after == ControllerState::done;
     if (now_active && plant_moved_on) ++plant_tick;
-    if (after == ControllerState::safe_hold) clock.sleep_until(now_ns + s.subinterval_ns);
+    if (after == ControllerState::safe_hold) {
+      now_ns = clock.now_ns();
+      clock.sleep_until(now_ns + s.subinterval_ns);
+    }
   }
   return tick;
 }

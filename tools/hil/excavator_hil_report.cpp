@@ -100,7 +100,10 @@ int main(int argc, char** argv) {
       if (c.plan_sample < 0 || c.plan_sample >= static_cast<std::int64_t>(n)) continue;
       const plant::PlantStepRecord* truth = nullptr;
       if (mode == "lockstep") {
-        if (c.tick < plant.size() && plant[c.tick].step == c.tick) truth = &plant[c.tick];
+        // Indexed only after the bounds check, so the narrowing to std::size_t (32-bit on armhf) is exact.
+        if (c.tick < plant.size() && plant[static_cast<std::size_t>(c.tick)].step == c.tick) {
+          truth = &plant[static_cast<std::size_t>(c.tick)];
+        }
       } else {
         while (plant_index + 1 < plant.size() && plant[plant_index + 1].time_ns <= c.time_ns) ++plant_index;
         if (plant[plant_index].time_ns <= c.time_ns) truth = &plant[plant_index];

@@ -11,6 +11,7 @@ import json
 import math
 import os
 import platform
+import resource
 import shlex
 import statistics
 import subprocess
@@ -94,6 +95,7 @@ class SessionResult:
     stderr: str
     wall_s: float
     load_samples: list[float] = field(default_factory=list)  # host 1-min load average, every 2 s
+    host_cpu_s: tuple[float, float] = (0.0, 0.0)  # user, system CPU time of the sandbox on the host
 
 
 def run_session(lines: list[str], workdir: Path, name: str, timeout_s: int) -> SessionResult:
@@ -113,14 +115,17 @@ def run_session(lines: list[str], workdir: Path, name: str, timeout_s: int) -> S
     sampler = threading.Thread(target=sample_load, daemon=True)
     sampler.start()
     started = time.monotonic()
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     proc = subprocess.run([str(VCAN_SANDBOX), "--timeout", str(timeout_s), "--", "bash", str(script)],
                           capture_output=True, text=True, check=False)
     wall = time.monotonic() - started
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
     done.set()
     sampler.join()
     (workdir / f"{name}.stdout").write_text(proc.stdout, encoding="utf-8")
     (workdir / f"{name}.stderr").write_text(proc.stderr, encoding="utf-8")
-    return SessionResult(proc.returncode, proc.stdout, proc.stderr, wall, samples)
+    return SessionResult(proc.returncode, proc.stdout, proc.stderr, wall, samples,
+                         (after.ru_utime - before.ru_utime, after.ru_stime - before.ru_stime))
 
 
 def quote(*words: object) -> str:
@@ -187,9 +192,14 @@ def load_text(samples: list[float]) -> str:
     return f"{statistics.mean(samples):.2f} mean, {max(samples):.2f} max"
 
 
-def write_results(out: Path, results: dict) -> Path:
-    path = out / "results.json"
+def write_results(workdir: Path, results: dict) -> Path:
+    """WORKDIR/results.json, and OUT/latest pointing at WORKDIR."""
+    path = workdir / "results.json"
     path.write_text(json.dumps(results, indent=2) + "\n", encoding="utf-8")
+    latest = workdir.parent / "latest"
+    if latest.is_symlink() or not latest.exists():
+        latest.unlink(missing_ok=True)
+        latest.symlink_to(workdir.name)
     return path
 
 
