@@ -3,11 +3,13 @@
 //
 //   - RunSimulation: tools::run_simulation exactly as excavator-sim calls it, minus reading the
 //     configuration and writing files: it plans the stroke (inverse kinematics and expected soil
-//     at every sample), builds controller and plant, runs the loop and records every sample.
+//     at every sample), builds controller and plant, runs the loop (with whatever that loop does
+//     besides: the hold before the stroke, the bus codec's round trip of every frame) and records
+//     every sample.
 //   - CoreLoop: only the loop (DigTask + plant, sensors every subinterval, a command every
 //     sample), on a plan built once outside the timing: what the firmware and the simulated
 //     machine cost per stroke.
-// The counter `realtime_factor` is simulated time over wall time.
+// The counter `realtime_factor` is the stroke's duration (2 s) over the wall time.
 //
 // This binary links the allocation counter through excavator_simulation (run_simulation counts
 // the loop's allocations); its replaced malloc costs an atomic increment and the loop does not
