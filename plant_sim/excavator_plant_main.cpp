@@ -15,6 +15,7 @@
 #include "tools/common/command_line.hpp"
 #include "tools/common/config_file.hpp"
 #include "tools/common/dig_options.hpp"
+#include "tools/common/stroke_plan.hpp"
 #include "tools/hil/hil_support.hpp"
 
 namespace {
@@ -63,14 +64,7 @@ int main(int argc, char** argv) {
     const config::DigConfiguration cfg = tools::load_dig_configuration(config_file);
 
     // The machine starts where the plan starts, at rest, as in excavator-sim.
-    auto plan = std::make_unique<control::DesiredTrajectory>();
-    const control::TrajectoryBuild build = control::build_desired_trajectory(
-        cfg.nominal, cfg.trajectory, config::expected_soil(cfg, scenario), cfg.timing.sample_period_s, *plan);
-    if (build.status != control::TrajectoryStatus::ok) {
-      std::cerr << "excavator-plant: the configured stroke has no start pose: " << control::to_string(build.status)
-                << '\n';
-      return 2;
-    }
+    const std::unique_ptr<control::DesiredTrajectory> plan = tools::plan_stroke(cfg, scenario);
     plant::ExcavatorPlant machine(cfg.plant, config::plant_soil(cfg.soil, scenario), cfg.timing.subinterval_s,
                                   plan->at(0).theta_rad);
 
@@ -142,6 +136,9 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const tools::ConfigError& e) {
     std::cerr << "excavator-plant: configuration error: " << e.what() << '\n';
+    return 2;
+  } catch (const tools::SetupError& e) {
+    std::cerr << "excavator-plant: the configured stroke has no start pose: " << e.what() << '\n';
     return 2;
   } catch (const tools::BusUnavailable& e) {
     std::cerr << "excavator-plant: " << e.what() << '\n';

@@ -12,7 +12,8 @@ add_library(excavator_config_file STATIC common/config_file.cpp ${CMAKE_CURRENT_
 target_link_libraries(excavator_config_file PUBLIC excavator_firmware PRIVATE PkgConfig::TOMLPLUSPLUS)
 excavator_target_defaults(excavator_config_file)
 
-add_library(excavator_tool_support STATIC common/command_line.cpp common/dig_options.cpp common/dig_record.cpp common/dig_report.cpp)
+add_library(excavator_tool_support STATIC common/command_line.cpp common/dig_options.cpp common/dig_record.cpp common/dig_report.cpp
+            common/stroke_plan.cpp)
 target_link_libraries(excavator_tool_support PUBLIC excavator_firmware)
 excavator_target_defaults(excavator_tool_support)
 

@@ -20,6 +20,7 @@
 #include "tools/common/command_line.hpp"
 #include "tools/common/config_file.hpp"
 #include "tools/common/dig_options.hpp"
+#include "tools/common/stroke_plan.hpp"
 #include "tools/common/dig_report.hpp"
 #include "tools/hil/hil_support.hpp"
 
@@ -72,14 +73,7 @@ int main(int argc, char** argv) {
     const bool quiet = cli.flag("quiet");
 
     // --- initialisation: everything that allocates happens here -------------------------
-    auto plan = std::make_unique<control::DesiredTrajectory>();
-    const control::TrajectoryBuild build = control::build_desired_trajectory(
-        cfg.nominal, cfg.trajectory, config::expected_soil(cfg, scenario), cfg.timing.sample_period_s, *plan);
-    if (build.status != control::TrajectoryStatus::ok) {
-      std::cerr << "excavator-controller: cannot plan the stroke: " << control::to_string(build.status) << " at sample "
-                << build.failed_sample << '\n';
-      return 2;
-    }
+    const std::unique_ptr<control::DesiredTrajectory> plan = tools::plan_stroke(cfg, scenario);
     control::ControllerSettings settings;
     if (!config::controller_settings(cfg.controller, settings)) {
       std::cerr << "excavator-controller: invalid controller transient specification\n";
@@ -154,6 +148,9 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const tools::ConfigError& e) {
     std::cerr << "excavator-controller: configuration error: " << e.what() << '\n';
+    return 2;
+  } catch (const tools::SetupError& e) {
+    std::cerr << "excavator-controller: " << e.what() << '\n';
     return 2;
   } catch (const tools::BusUnavailable& e) {
     std::cerr << "excavator-controller: " << e.what() << '\n';

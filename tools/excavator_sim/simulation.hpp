@@ -8,14 +8,10 @@
 
 #include "firmware/config/dig_configuration.hpp"
 #include "tools/common/dig_record.hpp"
+#include "tools/common/stroke_plan.hpp"  // SetupError
 
 namespace excavator::tools {
 
-/// A configuration the firmware refuses at initialisation (e.g. an unreachable plan).
-class SetupError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 struct SimulationRun {
   std::vector<SampleRecord> rows;     ///< one per control sample, k = 0..N−1

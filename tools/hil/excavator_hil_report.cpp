@@ -16,6 +16,7 @@
 #include "tools/common/command_line.hpp"
 #include "tools/common/config_file.hpp"
 #include "tools/common/dig_options.hpp"
+#include "tools/common/stroke_plan.hpp"
 #include "tools/common/dig_report.hpp"
 #include "tools/common/paper_reference.hpp"
 #include "tools/hil/hil_support.hpp"
@@ -82,10 +83,7 @@ int main(int argc, char** argv) {
     config::DigConfiguration cfg = tools::load_dig_configuration(tools::config_option(cli));
     if (cli.flag("reduced-model")) cfg.controller.reduced_model = true;
 
-    auto plan = std::make_unique<control::DesiredTrajectory>();
-    const control::TrajectoryBuild build = control::build_desired_trajectory(
-        cfg.nominal, cfg.trajectory, config::expected_soil(cfg, scenario), cfg.timing.sample_period_s, *plan);
-    if (build.status != control::TrajectoryStatus::ok) throw tools::UsageError("the configured stroke cannot be planned");
+    const std::unique_ptr<control::DesiredTrajectory> plan = tools::plan_stroke(cfg, scenario);
 
     const std::filesystem::path dir(*run_dir);
     const auto controller = tools::read_controller_log(dir / "controller_samples.csv");
@@ -162,6 +160,9 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const tools::ConfigError& e) {
     std::cerr << "excavator-hil-report: configuration error: " << e.what() << '\n';
+    return 2;
+  } catch (const tools::SetupError& e) {
+    std::cerr << "excavator-hil-report: " << e.what() << '\n';
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "excavator-hil-report: " << e.what() << '\n';
