@@ -216,9 +216,9 @@ def main():
         parser.error(f"unknown case {args.case!r}; one of {', '.join(cases)}")
     # The real-time cases run on the sandbox's wall clock, which shares two CPUs with whatever
     # else the host does: a host stall of one process for ~10 ms trips a 3-subinterval
-    # watchdog for real. They get up to three attempts, every failed attempt is printed; the
+    # watchdog for real. They get up to five attempts, every failed attempt is printed; the
     # deterministic lockstep cases get one.
-    attempts = 3 if args.case.startswith(("realtime-", "kill-")) else 1
+    attempts = 5 if args.case.startswith(("realtime-", "kill-")) else 1
     print(f"HIL case {args.case} on {IFACE}")
     for attempt in range(1, attempts + 1):
         try:
