@@ -23,9 +23,10 @@ find_package(Threads REQUIRED)
 include(cmake/ExcavatorWarnings.cmake)
 include(cmake/ExcavatorTesting.cmake)
 
+# Bottom to top: each layer may use only the ones above it in this list (docs/ARCHITECTURE.md).
+add_subdirectory(hal)
 add_subdirectory(firmware)
 add_subdirectory(plant_sim)
-add_subdirectory(hal)
 add_subdirectory(tools)
 
 if(EXCAVATOR_BUILD_TESTS)

@@ -1,5 +1,9 @@
-# The controller firmware: pure computation, no OS calls, no heap after initialisation.
-# The same library runs in the simulation, behind the HAL on the bus, and on the ARM target.
+# The controller firmware (docs/ARCHITECTURE.md). It stands on hal/io, the ports, and nothing
+# else of the HAL.
+#
+# excavator_firmware: pure computation, no OS calls, no heap after initialisation. The same
+# library runs in the simulation, behind the HAL on the bus, and on the ARM target
+# (tests/architecture checks that its object code calls nothing but libm).
 add_library(excavator_firmware STATIC
   model/kinematics.cpp
   model/inverse_kinematics.cpp
@@ -12,7 +16,6 @@ add_library(excavator_firmware STATIC
   control/digging_controller.cpp
   control/dig_task.cpp
   config/dig_configuration.cpp
-  app/controller_state.cpp
   app/latency_histogram.cpp
   app/dig_controller_app.cpp
   app/control_loop.cpp
@@ -21,5 +24,46 @@ target_include_directories(excavator_firmware PUBLIC ${PROJECT_SOURCE_DIR})
 # Eigen must never allocate behind the firmware's back; fixed-size types only, and no
 # vectorisation assumptions that differ between x86-64, armhf and aarch64.
 target_compile_definitions(excavator_firmware PUBLIC EIGEN_MPL2_ONLY)
-target_link_libraries(excavator_firmware PUBLIC Eigen3::Eigen)
+target_link_libraries(excavator_firmware PUBLIC excavator_hal_io Eigen3::Eigen)
 excavator_target_defaults(excavator_firmware)
+
+# The configuration file: config/default.toml, embedded so every program carries its defaults
+# (re-embedded on change), overlaid with the user's TOML and validated. Start-up code.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/config/default.toml)
+file(READ ${PROJECT_SOURCE_DIR}/config/default.toml EXCAVATOR_DEFAULT_TOML)
+configure_file(config/default_configuration.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_configuration.cpp @ONLY)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TOMLPLUSPLUS REQUIRED IMPORTED_TARGET tomlplusplus)
+
+add_library(excavator_config_file STATIC config/config_file.cpp ${CMAKE_CURRENT_BINARY_DIR}/default_configuration.cpp)
+target_link_libraries(excavator_config_file PUBLIC excavator_firmware PRIVATE PkgConfig::TOMLPLUSPLUS)
+excavator_target_defaults(excavator_config_file)
+
+# What every program's main() stands on (the controller's here, the plant's and the tools'
+# above): command line, --help/--version and exit codes, dig options, the stroke plan at
+# start-up, opening the bus, result files. Start-up and shut-down code: allocates, throws.
+set(version_source ${CMAKE_CURRENT_BINARY_DIR}/build_version.cpp)
+add_custom_target(excavator_build_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${version_source}
+          -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/ExcavatorVersion.cmake
+  BYPRODUCTS ${version_source}
+  COMMENT "Recording the project version and git revision"
+  VERBATIM)
+add_library(excavator_program_support STATIC
+  program/bus_setup.cpp
+  program/command_line.cpp
+  program/controller_log_file.cpp
+  program/csv_file.cpp
+  program/dig_options.cpp
+  program/json_writer.cpp
+  program/loop_statistics_json.cpp
+  program/program_main.cpp
+  program/stroke_plan.cpp
+  ${version_source})
+add_dependencies(excavator_program_support excavator_build_version)
+target_link_libraries(excavator_program_support PUBLIC excavator_firmware excavator_config_file excavator_can
+                      excavator_hal_link)
+excavator_target_defaults(excavator_program_support)
+
+add_subdirectory(linux)

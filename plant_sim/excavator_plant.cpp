@@ -26,7 +26,7 @@ void ExcavatorPlant::set_command(const CylinderForces& command_N) { command_N_ =
 
 PlaneVector ExcavatorPlant::tip_m() const { return model::tip_position_m(config_.model, state_.theta_rad); }
 
-CylinderForces ExcavatorPlant::force_acting(const PlantState& s) const {
+CylinderForces ExcavatorPlant::force_acting(const MachineState& s) const {
   CylinderForces f = config_.actuator == config::ActuatorKind::ideal ? command_N_ : s.actuator_force_N;
   model::saturate_cylinder_forces(limits_, f);
   return f;
@@ -38,7 +38,7 @@ JointVector ExcavatorPlant::applied_torque_Nm() const {
   return model::cylinder_state(config_.model.hydraulics, state_.theta_rad).moment_arm_m.cwiseProduct(applied_force_N());
 }
 
-ExcavatorPlant::Derivative ExcavatorPlant::derivative(const PlantState& s) const {
+ExcavatorPlant::Derivative ExcavatorPlant::derivative(const MachineState& s) const {
   const model::ExcavatorParameters& p = config_.model;
   const model::CylinderState cylinders = model::cylinder_state(p.hydraulics, s.theta_rad);
   JointVector torque = cylinders.moment_arm_m.cwiseProduct(force_acting(s));
@@ -70,8 +70,8 @@ void ExcavatorPlant::step() {
     return;
   }
   const double h = subinterval_s_;
-  auto advanced = [](const PlantState& s, const Derivative& d, double dt) {
-    PlantState out;
+  auto advanced = [](const MachineState& s, const Derivative& d, double dt) {
+    MachineState out;
     out.theta_rad = s.theta_rad + dt * d.theta_dot_rad_s;
     out.theta_dot_rad_s = s.theta_dot_rad_s + dt * d.theta_ddot_rad_s2;
     out.actuator_force_N = s.actuator_force_N + dt * d.force_rate_N_s;
@@ -108,13 +108,13 @@ void ExcavatorPlant::step() {
   update_soil_reaction();
 }
 
-PlantSensors ExcavatorPlant::sensors() {
-  PlantSensors s;
+hal::io::SensorReading ExcavatorPlant::sensors() {
+  hal::io::SensorReading s;
   const double step_rad = 2.0 * std::numbers::pi * config_.encoder_resolution_rev;
   for (int i = 0; i < model::kJoints; ++i) {
     s.theta_rad(i) = step_rad > 0.0 ? std::round(state_.theta_rad(i) / step_rad) * step_rad : state_.theta_rad(i);
   }
-  model::SensorForce f = model::tip_force_to_sensor(reaction_.force_on_tip_N, model::bucket_angle_rad(state_.theta_rad),
+  hal::io::SensorForce f = model::tip_force_to_sensor(reaction_.force_on_tip_N, model::bucket_angle_rad(state_.theta_rad),
                                                     config_.model.bucket_attack_offset_rad);
   if (config_.force_sensor_noise_N > 0.0) {
     f.tangential_N += config_.force_sensor_noise_N * noise_(noise_rng_);

@@ -19,6 +19,7 @@
 #include "firmware/config/dig_configuration.hpp"
 #include "firmware/model/force_sensor_frame.hpp"
 #include "firmware/model/hydraulic_cylinders.hpp"
+#include "hal/io/sensor_reading.hpp"
 
 namespace excavator::plant {
 
@@ -26,16 +27,10 @@ using model::CylinderForces;
 using model::JointVector;
 using model::PlaneVector;
 
-struct PlantState {
+struct MachineState {
   JointVector theta_rad = JointVector::Zero();
   JointVector theta_dot_rad_s = JointVector::Zero();
   CylinderForces actuator_force_N = CylinderForces::Zero();  ///< the lagged force (first_order)
-};
-
-/// What the machine's sensors report, before any bus encoding.
-struct PlantSensors {
-  JointVector theta_rad = JointVector::Zero();
-  model::SensorForce bucket_force;
 };
 
 class ExcavatorPlant {
@@ -56,9 +51,10 @@ class ExcavatorPlant {
   /// Advances one subinterval.
   void step();
 
-  PlantSensors sensors();
+  /// What the machine's sensors report now, before any bus encoding (source_tick unset).
+  hal::io::SensorReading sensors();
 
-  const PlantState& state() const { return state_; }
+  const MachineState& state() const { return state_; }
   double time_s() const { return static_cast<double>(steps_) * subinterval_s_; }
   std::uint64_t steps() const { return steps_; }
   PlaneVector tip_m() const;
@@ -80,8 +76,8 @@ class ExcavatorPlant {
     JointVector theta_ddot_rad_s2;
     CylinderForces force_rate_N_s;
   };
-  Derivative derivative(const PlantState& s) const;
-  CylinderForces force_acting(const PlantState& s) const;
+  Derivative derivative(const MachineState& s) const;
+  CylinderForces force_acting(const MachineState& s) const;
   void update_soil_reaction();
 
   config::PlantConfig config_;
@@ -89,7 +85,7 @@ class ExcavatorPlant {
   model::BucketCapacity bucket_;
   model::CylinderForceLimits limits_;
   double subinterval_s_;
-  PlantState state_;
+  MachineState state_;
   CylinderForces command_N_ = CylinderForces::Zero();
   model::SoilCutState cut_;
   model::SoilReaction reaction_;

@@ -7,16 +7,19 @@
 #include <memory>
 #include <vector>
 
+#include "firmware/config/config_file.hpp"
+#include "firmware/program/bus_setup.hpp"
+#include "firmware/program/dig_options.hpp"
+#include "firmware/program/loop_statistics_json.hpp"
+#include "firmware/program/program_main.hpp"
+#include "firmware/program/stroke_plan.hpp"
 #include "hal/link/plant_link.hpp"
 #include "hal/os/monotonic_clock.hpp"
 #include "hal/os/periodic_timer.hpp"
 #include "hal/os/realtime_process.hpp"
+#include "hal/os/stop_signal.hpp"
+#include "plant_sim/plant_log_file.hpp"
 #include "plant_sim/plant_node.hpp"
-#include "tools/common/command_line.hpp"
-#include "tools/common/config_file.hpp"
-#include "tools/common/dig_options.hpp"
-#include "tools/common/stroke_plan.hpp"
-#include "tools/hil/hil_support.hpp"
 
 namespace {
 
@@ -38,6 +41,7 @@ options:
   --fifo-priority N   request SCHED_FIFO priority N (1..99); refused -> warning, not failure
   --quiet             print nothing but warnings and errors
   --help              this text
+  --version           the version and the git revision this program was built from
 
 exit codes: 0 the controller finished its dig and the valves closed; 2 bad option or configuration;
             3 the valves closed because commands stopped; 4 output not written;
@@ -48,23 +52,19 @@ exit codes: 0 the controller finished its dig and the valves closed; 2 bad optio
 
 int main(int argc, char** argv) {
   using namespace excavator;
-  try {
-    const tools::CommandLine cli(argc, argv, {"can", "mode", "scenario", "config", "out", "fifo-priority"},
-                                 {"quiet", "help"});
-    if (cli.flag("help")) {
-      std::cout << kUsage;
-      return 0;
-    }
-    const tools::BusProgramOptions options = tools::bus_program_options(cli);
+  const program::ProgramInfo info{"excavator-plant", kUsage, {"can", "mode", "scenario", "config", "out", "fifo-priority"},
+                                  {"quiet"}};
+  return program::run_program(info, argc, argv, [](const program::CommandLine& cli) {
+    const program::BusProgramOptions options = program::bus_program_options(cli);
     const std::string& mode_name = options.mode;
     const config::Scenario scenario = options.scenario;
     const std::string scenario_name = config::to_string(scenario);
     const int fifo_priority = options.fifo_priority;
     const std::optional<std::filesystem::path>& config_file = options.config_file;
-    const config::DigConfiguration cfg = tools::load_dig_configuration(config_file);
+    const config::DigConfiguration cfg = config::load_dig_configuration(config_file);
 
     // The machine starts where the plan starts, at rest, as in excavator-sim.
-    const std::unique_ptr<control::DesiredTrajectory> plan = tools::plan_stroke(cfg, scenario);
+    const std::unique_ptr<control::DesiredTrajectory> plan = program::plan_stroke(cfg, scenario);
     plant::ExcavatorPlant machine(cfg.plant, config::plant_soil(cfg.soil, scenario), cfg.timing.subinterval_s,
                                   plan->at(0).theta_rad);
 
@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
     plant::PlantLog log(log_storage);
 
     const std::string& iface = options.iface;
-    std::unique_ptr<hal::can::SocketCanBus> bus = tools::open_bus(iface, hal::link::kPlantListensTo);
+    std::unique_ptr<hal::can::SocketCanBus> bus = program::open_bus(iface, hal::link::kPlantListensTo);
     hal::os::MonotonicClock clock;
     hal::link::PlantLink link(*bus, clock);
     hal::os::PeriodicTimer ticker;
@@ -95,9 +95,9 @@ int main(int argc, char** argv) {
 
     const hal::os::RealtimeSetupReport rt = hal::os::prepare_realtime_process(fifo_priority);
     if (!rt.warnings.empty()) std::cerr << "excavator-plant: warning: " << rt.warnings;
-    tools::install_stop_signals();
+    hal::os::install_stop_signals();
 
-    const plant::PlantRunReport report = node.run(&tools::g_stop_requested);
+    const plant::PlantRunReport report = node.run(&hal::os::g_stop_requested);
 
     if (!cli.flag("quiet")) {
       std::cout << "excavator-plant: " << machine.steps() << " subintervals, ended " << plant::to_string(report.exit)
@@ -107,11 +107,11 @@ int main(int argc, char** argv) {
     }
     if (const auto out = cli.value("out")) {
       std::filesystem::create_directories(*out);
-      tools::write_plant_log(std::filesystem::path(*out) / "plant_steps.csv", log.records());
+      plant::write_plant_log(std::filesystem::path(*out) / "plant_steps.csv", log.records());
       const hal::link::RejectionCounters& rj = link.rejections();
       std::ofstream json(std::filesystem::path(*out) / "plant.json");
       json << "{\n  \"mode\": \"" << mode_name << "\",\n  \"scenario\": \"" << scenario_name << "\",\n  \"exit\": \""
-           << plant::to_string(report.exit) << "\",\n  \"lock_reason\": \"" << app::to_string(report.lock_reason)
+           << plant::to_string(report.exit) << "\",\n  \"lock_reason\": \"" << hal::io::to_string(report.lock_reason)
            << "\",\n  \"lock_step\": " << report.lock_step << ",\n  \"last_command_step\": " << report.last_command_step
            << ",\n  \"subintervals_from_last_command_to_lock\": " << (report.lock_step - report.last_command_step)
            << ",\n  \"on_schedule_subintervals_without_command_at_lock\": " << report.quiet_subintervals_at_lock
@@ -123,7 +123,7 @@ int main(int argc, char** argv) {
            << ", \"wrong_length\": " << rj.wrong_length << ", \"out_of_range\": " << rj.out_of_range
            << ", \"foreign_id\": " << rj.foreign_id << ", \"total\": " << rj.total() << "},\n  \"lost_frames\": " << rj.lost
            << ",\n  \"frames_sent\": " << link.sends().sent << ",\n  \"frames_not_encodable\": " << link.sends().unencodable
-           << ",\n  \"loop\": " << tools::loop_statistics_json(report.loop) << "\n}\n";
+           << ",\n  \"loop\": " << program::loop_statistics_json(report.loop) << "\n}\n";
       if (!json) throw std::runtime_error("cannot write plant.json in " + *out);
     }
     switch (report.exit) {
@@ -131,20 +131,5 @@ int main(int argc, char** argv) {
       case plant::PlantExit::command_loss: return 3;
       default: return 6;
     }
-  } catch (const tools::UsageError& e) {
-    std::cerr << "excavator-plant: " << e.what() << "\n(see excavator-plant --help)\n";
-    return 2;
-  } catch (const tools::ConfigError& e) {
-    std::cerr << "excavator-plant: configuration error: " << e.what() << '\n';
-    return 2;
-  } catch (const tools::SetupError& e) {
-    std::cerr << "excavator-plant: the configured stroke has no start pose: " << e.what() << '\n';
-    return 2;
-  } catch (const tools::BusUnavailable& e) {
-    std::cerr << "excavator-plant: " << e.what() << '\n';
-    return 5;
-  } catch (const std::exception& e) {
-    std::cerr << "excavator-plant: " << e.what() << '\n';
-    return 4;
-  }
+  });
 }

@@ -13,7 +13,7 @@ struct PlantStepRecord {
   std::uint64_t step = 0;      ///< subinterval index (0 = the initial state)
   std::int64_t time_ns = 0;    ///< loop clock when these sensors were published
   bool locked = false;
-  PlantState state;
+  MachineState state;
   PlaneVector tip_m = PlaneVector::Zero();
   model::SoilReaction soil;
   JointVector applied_torque_Nm = JointVector::Zero();

@@ -16,17 +16,17 @@ const char* to_string(PlantExit exit) {
   return "unknown";
 }
 
-PlantNode::PlantNode(ExcavatorPlant& plant, PlantIo& io, PlantLog& log, app::LoopClock& clock, PlantTicker& ticker,
+PlantNode::PlantNode(ExcavatorPlant& plant, PlantIo& io, PlantLog& log, hal::io::LoopClock& clock, PlantTicker& ticker,
                      const PlantNodeSettings& settings)
     : plant_(plant), io_(io), log_(log), clock_(clock), ticker_(ticker), settings_(settings) {
   plant_.lock();  // the valves are closed until the first command opens them
   if (settings_.status_period_subintervals < 1) settings_.status_period_subintervals = 1;
 }
 
-void PlantNode::lock(app::FaultCode reason, std::int64_t now_ns) {
-  if (state_ == app::PlantState::locked) return;
+void PlantNode::lock(hal::io::FaultCode reason, std::int64_t now_ns) {
+  if (state_ == hal::io::PlantState::locked) return;
   plant_.lock();
-  state_ = app::PlantState::locked;
+  state_ = hal::io::PlantState::locked;
   report_.lock_reason = reason;
   report_.lock_step = plant_.steps();
   report_.quiet_subintervals_at_lock = quiet_subintervals_;
@@ -36,14 +36,14 @@ void PlantNode::lock(app::FaultCode reason, std::int64_t now_ns) {
 
 void PlantNode::handle(const PlantInputs& in, std::int64_t now_ns) {
   report_.last_inputs = in;
-  if (in.controller_status_seen && in.controller_state == app::ControllerState::safe_hold) {
-    lock(app::FaultCode::command_timeout, now_ns);
+  if (in.controller_status_seen && in.controller_state == hal::io::ControllerState::safe_hold) {
+    lock(hal::io::FaultCode::command_timeout, now_ns);
   }
-  if (in.command_received && state_ != app::PlantState::locked) {
+  if (in.command_received && state_ != hal::io::PlantState::locked) {
     plant_.set_command(in.command_N);
-    if (state_ == app::PlantState::boot) {
+    if (state_ == hal::io::PlantState::boot) {
       plant_.unlock();
-      state_ = app::PlantState::running;
+      state_ = hal::io::PlantState::running;
       status_due_ = true;
     }
     ever_commanded_ = true;
@@ -61,7 +61,7 @@ void PlantNode::maybe_send_status(bool force) {
   const std::uint64_t step = plant_.steps();
   if (force || status_due_ || step - last_status_step_ >= static_cast<std::uint64_t>(settings_.status_period_subintervals)) {
     const PlantInputs& in = report_.last_inputs;
-    io_.send_status({state_, report_.lock_reason == app::FaultCode::none ? in.last_rejection : report_.lock_reason,
+    io_.send_status({state_, report_.lock_reason == hal::io::FaultCode::none ? in.last_rejection : report_.lock_reason,
                      in.rejected_frames, in.lost_frames, report_.loop.subinterval_overruns});
     status_due_ = false;
     last_status_step_ = step;
@@ -69,13 +69,13 @@ void PlantNode::maybe_send_status(bool force) {
 }
 
 bool PlantNode::should_exit(std::int64_t now_ns) const {
-  return state_ == app::PlantState::locked && now_ns - report_.lock_ns >= settings_.exit_after_lock_ns;
+  return state_ == hal::io::PlantState::locked && now_ns - report_.lock_ns >= settings_.exit_after_lock_ns;
 }
 
 PlantRunReport PlantNode::run(const volatile std::sig_atomic_t* stop) {
   report_.exit = settings_.mode == PlantMode::realtime ? run_realtime(stop).exit : run_lockstep(stop).exit;
   if (report_.exit == PlantExit::command_loss && report_.last_inputs.controller_status_seen &&
-      report_.last_inputs.controller_state == app::ControllerState::done) {
+      report_.last_inputs.controller_state == hal::io::ControllerState::done) {
     report_.exit = PlantExit::dig_complete;
   }
   maybe_send_status(true);
@@ -112,8 +112,8 @@ PlantRunReport PlantNode::run_realtime(const volatile std::sig_atomic_t* stop) {
         ++quiet_subintervals_;
       }
       in.command_received = false;  // a command is applied once, at the first step after it
-      if (state_ == app::PlantState::running && quiet_subintervals_ >= settings_.command_timeout_subintervals) {
-        lock(app::FaultCode::command_timeout, scheduled);
+      if (state_ == hal::io::PlantState::running && quiet_subintervals_ >= settings_.command_timeout_subintervals) {
+        lock(hal::io::FaultCode::command_timeout, scheduled);
       }
       plant_.step();
       publish(scheduled, true);
@@ -161,10 +161,10 @@ PlantRunReport PlantNode::run_lockstep(const volatile std::sig_atomic_t* stop) {
         const std::uint64_t received = static_cast<std::uint64_t>(in.syncs_received);
         if (wanted - have > received) report_.skipped_syncs += wanted - have - received;
         while (plant_.steps() < wanted) {
-          if (state_ == app::PlantState::running &&
+          if (state_ == hal::io::PlantState::running &&
               plant_.steps() - report_.last_command_step >=
                   static_cast<std::uint64_t>(settings_.command_timeout_subintervals)) {
-            lock(app::FaultCode::command_timeout, now);
+            lock(hal::io::FaultCode::command_timeout, now);
           }
           plant_.step();
           publish(now, true);
@@ -175,9 +175,9 @@ PlantRunReport PlantNode::run_lockstep(const volatile std::sig_atomic_t* stop) {
       }
       io_.flush();
     }
-    if (state_ != app::PlantState::locked && now - last_input_ns >= settings_.lockstep_command_timeout_ns &&
-        (state_ == app::PlantState::running || ever_commanded_)) {
-      lock(app::FaultCode::command_timeout, now);
+    if (state_ != hal::io::PlantState::locked && now - last_input_ns >= settings_.lockstep_command_timeout_ns &&
+        (state_ == hal::io::PlantState::running || ever_commanded_)) {
+      lock(hal::io::FaultCode::command_timeout, now);
     }
     maybe_send_status(false);
     if (should_exit(now)) return report_.exit = PlantExit::command_loss, report_;

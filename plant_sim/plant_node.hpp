@@ -14,16 +14,22 @@
 ///   an operator reset.
 /// - Ends after it has been locked for `exit_after_lock_ns`, or on request.
 ///
-/// No allocation in the loop; all I/O through PlantIo and app::LoopClock.
+/// No allocation in the loop; all I/O through PlantIo and hal::io::LoopClock.
 #include <csignal>
 #include <cstdint>
 
-#include "firmware/app/controller_io.hpp"
+#include "hal/io/loop_clock.hpp"
 #include "firmware/app/loop_statistics.hpp"
-#include "plant_sim/plant_io.hpp"
+#include "hal/io/plant_io.hpp"
+#include "hal/io/plant_ticker.hpp"
 #include "plant_sim/plant_log.hpp"
 
 namespace excavator::plant {
+
+using hal::io::PlantInputs;
+using hal::io::PlantIo;
+using hal::io::PlantStatusReport;
+using hal::io::PlantTicker;
 
 enum class PlantMode { realtime, lockstep };
 
@@ -48,7 +54,7 @@ const char* to_string(PlantExit exit);
 
 struct PlantRunReport {
   PlantExit exit = PlantExit::stopped;
-  app::FaultCode lock_reason = app::FaultCode::none;
+  hal::io::FaultCode lock_reason = hal::io::FaultCode::none;
   std::uint64_t lock_step = 0;                 ///< subinterval at which the valves closed
   int quiet_subintervals_at_lock = 0;          ///< on-schedule subintervals without a command then
   std::uint64_t last_command_step = 0;         ///< subinterval of the last accepted command
@@ -63,7 +69,7 @@ struct PlantRunReport {
 class PlantNode {
  public:
   /// `ticker` paces the real-time mode (unused in lockstep).
-  PlantNode(ExcavatorPlant& plant, PlantIo& io, PlantLog& log, app::LoopClock& clock, PlantTicker& ticker,
+  PlantNode(ExcavatorPlant& plant, PlantIo& io, PlantLog& log, hal::io::LoopClock& clock, PlantTicker& ticker,
             const PlantNodeSettings& settings);
 
   /// Runs until the plant has been locked long enough, max_steps, or *stop becomes non-zero.
@@ -71,7 +77,7 @@ class PlantNode {
 
  private:
   void handle(const PlantInputs& in, std::int64_t now_ns);
-  void lock(app::FaultCode reason, std::int64_t now_ns);
+  void lock(hal::io::FaultCode reason, std::int64_t now_ns);
   void publish(std::int64_t now_ns, bool log_it);
   void maybe_send_status(bool force);
   bool should_exit(std::int64_t now_ns) const;
@@ -81,10 +87,10 @@ class PlantNode {
   ExcavatorPlant& plant_;
   PlantIo& io_;
   PlantLog& log_;
-  app::LoopClock& clock_;
+  hal::io::LoopClock& clock_;
   PlantTicker& ticker_;
   PlantNodeSettings settings_;
-  app::PlantState state_ = app::PlantState::boot;
+  hal::io::PlantState state_ = hal::io::PlantState::boot;
   bool status_due_ = true;
   std::uint64_t last_status_step_ = 0;
   bool ever_commanded_ = false;

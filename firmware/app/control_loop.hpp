@@ -12,11 +12,15 @@
 /// No allocation and no OS call of its own: everything goes through LoopClock and ControllerIo.
 #include <cstdint>
 
-#include "firmware/app/controller_io.hpp"
+#include "hal/io/controller_io.hpp"
+#include "hal/io/loop_clock.hpp"
 #include "firmware/app/dig_controller_app.hpp"
 #include "firmware/app/loop_statistics.hpp"
 
 namespace excavator::app {
+
+using hal::io::LoopClock;
+using hal::io::SensorSetStatus;
 
 enum class LoopMode { realtime, lockstep };
 

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <span>
 
-#include "firmware/app/controller_state.hpp"
+#include "hal/io/node_state.hpp"
 #include "firmware/control/digging_controller.hpp"
 
 namespace excavator::app {
@@ -18,7 +18,7 @@ struct ControllerSampleRecord {
   std::uint64_t tick = 0;          ///< controller tick of the sample (from the start of the hold)
   std::int64_t source_tick = 0;    ///< plant subinterval of the reading used
   std::int64_t time_ns = 0;        ///< loop clock when the command was sent
-  ControllerState state = ControllerState::hold;
+  hal::io::ControllerState state = hal::io::ControllerState::hold;
   control::JointMeasurement measured;
   control::ControlOutput output;
 };

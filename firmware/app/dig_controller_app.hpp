@@ -19,11 +19,19 @@
 /// on_tick(): O(1), no allocation, no OS call.
 #include <cstdint>
 
-#include "firmware/app/controller_io.hpp"
+#include "hal/io/controller_io.hpp"
 #include "firmware/app/controller_log.hpp"
+#include "firmware/control/dig_task.hpp"
 #include "firmware/config/dig_configuration.hpp"
 
 namespace excavator::app {
+
+using hal::io::ControllerIo;
+using hal::io::ControllerState;
+using hal::io::ControllerStatusReport;
+using hal::io::FaultCode;
+using hal::io::PlantState;
+using hal::io::SensorSnapshot;
 
 /// What one tick asks the loop to do.
 struct TickActions {

@@ -17,17 +17,11 @@
 #include <cstdint>
 
 #include "firmware/control/digging_controller.hpp"
+#include "hal/io/sensor_reading.hpp"
 
 namespace excavator::control {
 
-/// One subinterval's sensor values as the HAL delivers them (already decoded and checked).
-struct SensorReading {
-  JointVector theta_rad = JointVector::Zero();
-  model::SensorForce bucket_force;
-  /// The plant subinterval the values were measured at; −1 means "the tick they are fed at"
-  /// (in-process simulation, where every reading is fresh).
-  std::int64_t source_tick = -1;
-};
+using hal::io::SensorReading;
 
 class DigTask {
  public:

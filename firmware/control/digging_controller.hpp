@@ -37,7 +37,7 @@ struct ControllerSettings {
 struct JointMeasurement {
   JointVector theta_rad = JointVector::Zero();
   JointVector theta_dot_rad_s = JointVector::Zero();
-  model::SensorForce bucket_force;
+  hal::io::SensorForce bucket_force;
 };
 
 enum class ControlStatus {

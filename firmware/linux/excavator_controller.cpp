@@ -13,16 +13,18 @@
 
 #include "firmware/app/control_loop.hpp"
 #include "firmware/app/dig_controller_app.hpp"
+#include "firmware/config/config_file.hpp"
+#include "firmware/program/bus_setup.hpp"
+#include "firmware/program/controller_log_file.hpp"
+#include "firmware/program/dig_options.hpp"
+#include "firmware/program/loop_statistics_json.hpp"
+#include "firmware/program/program_main.hpp"
+#include "firmware/program/stroke_plan.hpp"
 #include "hal/link/controller_link.hpp"
+#include "hal/os/allocation_counter.hpp"
 #include "hal/os/monotonic_clock.hpp"
 #include "hal/os/realtime_process.hpp"
-#include "tools/common/allocation_counter.hpp"
-#include "tools/common/command_line.hpp"
-#include "tools/common/config_file.hpp"
-#include "tools/common/dig_options.hpp"
-#include "tools/common/stroke_plan.hpp"
-#include "tools/common/dig_report.hpp"
-#include "tools/hil/hil_support.hpp"
+#include "hal/os/stop_signal.hpp"
 
 namespace {
 
@@ -46,6 +48,7 @@ options:
   --fifo-priority N   request SCHED_FIFO priority N (1..99); refused -> warning, not failure
   --quiet             print nothing but warnings and errors
   --help              this text
+  --version           the version and the git revision this program was built from
 
 exit codes: 0 dig done; 2 bad option or configuration; 3 the dig ended in safe hold (a fault);
             4 output not written; 5 the CAN interface cannot be opened.
@@ -55,29 +58,25 @@ exit codes: 0 dig done; 2 bad option or configuration; 3 the dig ended in safe h
 
 int main(int argc, char** argv) {
   using namespace excavator;
-  try {
-    const tools::CommandLine cli(argc, argv, {"can", "mode", "scenario", "config", "out", "fifo-priority"},
-                                 {"reduced-model", "quiet", "help"});
-    if (cli.flag("help")) {
-      std::cout << kUsage;
-      return 0;
-    }
-    const tools::BusProgramOptions options = tools::bus_program_options(cli);
+  const program::ProgramInfo info{"excavator-controller", kUsage,
+                                  {"can", "mode", "scenario", "config", "out", "fifo-priority"},
+                                  {"reduced-model", "quiet"}};
+  return program::run_program(info, argc, argv, [](const program::CommandLine& cli) {
+    const program::BusProgramOptions options = program::bus_program_options(cli);
     const std::string& mode_name = options.mode;
     const config::Scenario scenario = options.scenario;
     const std::string scenario_name = config::to_string(scenario);
     const int fifo_priority = options.fifo_priority;
     const std::optional<std::filesystem::path>& config_file = options.config_file;
-    config::DigConfiguration cfg = tools::load_dig_configuration(config_file);
+    config::DigConfiguration cfg = config::load_dig_configuration(config_file);
     if (cli.flag("reduced-model")) cfg.controller.reduced_model = true;
     const bool quiet = cli.flag("quiet");
 
     // --- initialisation: everything that allocates happens here -------------------------
-    const std::unique_ptr<control::DesiredTrajectory> plan = tools::plan_stroke(cfg, scenario);
+    const std::unique_ptr<control::DesiredTrajectory> plan = program::plan_stroke(cfg, scenario);
     control::ControllerSettings settings;
     if (!config::controller_settings(cfg.controller, settings)) {
-      std::cerr << "excavator-controller: invalid controller transient specification\n";
-      return 2;
+      throw config::ConfigError("controller", "invalid controller transient specification");
     }
     const control::DiggingController controller(cfg.nominal, settings);
     const int per_sample = cfg.timing.subintervals_per_sample();
@@ -89,7 +88,7 @@ int main(int argc, char** argv) {
     app::DigControllerApp dig(task, log, cfg.timing, cfg.runtime, cfg.nominal.joint_limits);
 
     const std::string& iface = options.iface;
-    std::unique_ptr<hal::can::SocketCanBus> bus = tools::open_bus(iface, hal::link::kControllerListensTo);
+    std::unique_ptr<hal::can::SocketCanBus> bus = program::open_bus(iface, hal::link::kControllerListensTo);
     hal::os::MonotonicClock clock;
     hal::link::ControllerLink link(*bus, clock);
     app::LoopStatistics stats;
@@ -104,33 +103,33 @@ int main(int argc, char** argv) {
 
     const hal::os::RealtimeSetupReport rt = hal::os::prepare_realtime_process(fifo_priority);
     if (!rt.warnings.empty()) std::cerr << "excavator-controller: warning: " << rt.warnings;
-    tools::install_stop_signals();
+    hal::os::install_stop_signals();
 
     // --- the loop: no allocation from here to its end ------------------------------------
     dig.start();
-    const std::uint64_t allocations_before = tools::heap_allocations();
+    const std::uint64_t allocations_before = hal::os::heap_allocations();
     const std::uint64_t ticks = app::run_control_loop(loop, clock, link, dig, stats);
-    const std::uint64_t allocations_after = tools::heap_allocations();
+    const std::uint64_t allocations_after = hal::os::heap_allocations();
 
-    const bool done = dig.state() == app::ControllerState::done && dig.finished();
+    const bool done = dig.state() == hal::io::ControllerState::done && dig.finished();
     if (!quiet) {
-      std::cout << "excavator-controller: " << ticks << " ticks, state " << app::to_string(dig.state()) << ", fault "
-                << app::to_string(dig.fault()) << ", rejected frames " << link.rejections().total()
+      std::cout << "excavator-controller: " << ticks << " ticks, state " << hal::io::to_string(dig.state()) << ", fault "
+                << hal::io::to_string(dig.fault()) << ", rejected frames " << link.rejections().total()
                 << ", heap allocations in loop " << (allocations_after - allocations_before) << '\n';
     }
     if (const auto out = cli.value("out")) {
       std::filesystem::create_directories(*out);
-      tools::write_controller_log(std::filesystem::path(*out) / "controller_samples.csv", log.records());
+      program::write_controller_log(std::filesystem::path(*out) / "controller_samples.csv", log.records());
       const hal::link::RejectionCounters& rj = link.rejections();
       std::ofstream json(std::filesystem::path(*out) / "controller.json");
       json << "{\n  \"mode\": \"" << mode_name << "\",\n  \"scenario\": \"" << scenario_name
-           << "\",\n  \"state\": \"" << app::to_string(dig.state()) << "\",\n  \"fault\": \""
-           << app::to_string(dig.fault()) << "\",\n  \"fault_tick\": " << dig.fault_tick()
+           << "\",\n  \"state\": \"" << hal::io::to_string(dig.state()) << "\",\n  \"fault\": \""
+           << hal::io::to_string(dig.fault()) << "\",\n  \"fault_tick\": " << dig.fault_tick()
            << ",\n  \"last_complete_sensor_tick\": " << dig.last_complete_tick()
            << ",\n  \"fault_catch_up_ticks\": " << dig.fault_catch_up_ticks()
            << ",\n  \"hold_start_tick\": " << dig.hold_start_tick()
            << ",\n  \"heap_allocations_in_loop\": " << (allocations_after - allocations_before)
-           << ",\n  \"allocations_counted\": " << (tools::heap_allocations_counted() ? "true" : "false")
+           << ",\n  \"allocations_counted\": " << (hal::os::heap_allocations_counted() ? "true" : "false")
            << ",\n  \"memory_locked\": " << (rt.memory_locked ? "true" : "false")
            << ",\n  \"fifo_scheduling\": " << (rt.fifo_scheduling ? "true" : "false")
            << ",\n  \"log_dropped\": " << log.dropped() << ",\n  \"rejected_frames\": {\"bad_crc\": " << rj.bad_crc
@@ -139,24 +138,9 @@ int main(int argc, char** argv) {
            << ", \"total\": " << rj.total() << "},\n  \"lost_frames\": " << rj.lost
            << ",\n  \"frames_sent\": " << link.sends().sent << ",\n  \"frames_not_encodable\": "
            << link.sends().unencodable << ",\n  \"frames_refused_by_bus\": " << link.sends().bus_refused
-           << ",\n  \"loop\": " << tools::loop_statistics_json(stats) << "\n}\n";
+           << ",\n  \"loop\": " << program::loop_statistics_json(stats) << "\n}\n";
       if (!json) throw std::runtime_error("cannot write controller.json in " + *out);
     }
     return done ? 0 : 3;
-  } catch (const tools::UsageError& e) {
-    std::cerr << "excavator-controller: " << e.what() << "\n(see excavator-controller --help)\n";
-    return 2;
-  } catch (const tools::ConfigError& e) {
-    std::cerr << "excavator-controller: configuration error: " << e.what() << '\n';
-    return 2;
-  } catch (const tools::SetupError& e) {
-    std::cerr << "excavator-controller: " << e.what() << '\n';
-    return 2;
-  } catch (const tools::BusUnavailable& e) {
-    std::cerr << "excavator-controller: " << e.what() << '\n';
-    return 5;
-  } catch (const std::exception& e) {
-    std::cerr << "excavator-controller: " << e.what() << '\n';
-    return 4;
-  }
+  });
 }

@@ -6,13 +6,11 @@
 /// (F_t, F_n) are exactly Eq. (3)'s components. The controller turns them back into a base-frame
 /// force with its measured θ234. O(1), no allocation.
 #include "firmware/model/soil_reaction.hpp"
+#include "hal/io/sensor_reading.hpp"
 
 namespace excavator::model {
 
-struct SensorForce {
-  double tangential_N = 0.0;
-  double normal_N = 0.0;
-};
+using hal::io::SensorForce;
 
 /// Unit vector of the bucket's cutting direction at bucket angle θ234.
 PlaneVector bucket_cutting_direction(double bucket_angle_rad, double axis_offset_rad);

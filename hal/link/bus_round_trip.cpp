@@ -19,7 +19,7 @@ bool through_codec(const Message& in, Message& out) {
 
 }  // namespace
 
-bool round_trip_sensors(const excavator::plant::PlantSensors& sensors, excavator::control::SensorReading& out) {
+bool round_trip_sensors(const hal::io::SensorReading& sensors, hal::io::SensorReading& out) {
   SensorMessages m = to_messages(sensors);
   if (!through_codec(m.boom_arm, m.boom_arm) || !through_codec(m.bucket, m.bucket) || !through_codec(m.force, m.force)) {
     return false;

@@ -12,7 +12,7 @@
 
 namespace hal::link {
 
-bool round_trip_sensors(const excavator::plant::PlantSensors& sensors, excavator::control::SensorReading& out);
+bool round_trip_sensors(const hal::io::SensorReading& sensors, hal::io::SensorReading& out);
 bool round_trip_command(const excavator::model::CylinderForces& command_N, excavator::model::CylinderForces& out_N);
 
 }  // namespace hal::link

@@ -7,12 +7,12 @@ namespace hal::link {
 
 namespace {
 
-using excavator::app::FaultCode;
-using excavator::app::PlantState;
+using hal::io::FaultCode;
+using hal::io::PlantState;
 
 }  // namespace
 
-ControllerLink::ControllerLink(can::CanBus& bus, excavator::app::LoopClock& clock) : bus_(bus), clock_(clock) {}
+ControllerLink::ControllerLink(can::CanBus& bus, hal::io::LoopClock& clock) : bus_(bus), clock_(clock) {}
 
 void ControllerLink::accept(const can::CanFrame& frame) {
   ++frames_seen_;
@@ -111,10 +111,10 @@ void ControllerLink::drain() {
   pending_.bus_off = bus_.health().bus_off;
 }
 
-excavator::app::SensorSetStatus ControllerLink::read_next_sensor_set(excavator::app::SensorSnapshot& out,
+hal::io::SensorSetStatus ControllerLink::read_next_sensor_set(hal::io::SensorSnapshot& out,
                                                                      std::int64_t deadline_ns,
                                                                      std::uint64_t subinterval) {
-  using excavator::app::SensorSetStatus;
+  using hal::io::SensorSetStatus;
   const auto wanted = static_cast<std::uint8_t>(subinterval & protocol::kE2eCounterMask);
   SensorSetStatus status = SensorSetStatus::timeout;
   can::CanFrame frame;
@@ -152,12 +152,12 @@ excavator::app::SensorSetStatus ControllerLink::read_next_sensor_set(excavator::
   return status;
 }
 
-void ControllerLink::read_sensors(excavator::app::SensorSnapshot& out) {
+void ControllerLink::read_sensors(hal::io::SensorSnapshot& out) {
   drain();
   hand_over(out);
 }
 
-void ControllerLink::hand_over(excavator::app::SensorSnapshot& out) {
+void ControllerLink::hand_over(hal::io::SensorSnapshot& out) {
   pending_.complete = complete_since_read_;
   if (pending_.complete) pending_.ever_complete = true;
   pending_.rejected_frames = rejections_.total();
@@ -192,7 +192,7 @@ void ControllerLink::send_syncs(std::uint32_t first_tick, std::uint32_t last_tic
   sends_.bus_refused += ready - sent;
 }
 
-void ControllerLink::send_status(const excavator::app::ControllerStatusReport& status) {
+void ControllerLink::send_status(const hal::io::ControllerStatusReport& status) {
   protocol::ControllerStatus msg;
   msg.controller_state = static_cast<protocol::ControllerState>(status.state);
   msg.fault_code = static_cast<protocol::FaultCode>(status.fault);

@@ -12,7 +12,8 @@
 /// No allocation after construction.
 #include <cstdint>
 
-#include "firmware/app/controller_io.hpp"
+#include "hal/io/controller_io.hpp"
+#include "hal/io/loop_clock.hpp"
 #include "hal/can/can_bus.hpp"
 #include "hal/protocol/excavator_messages.hpp"
 #include "hal/protocol/message_receiver.hpp"
@@ -22,16 +23,16 @@
 namespace hal::link {
 
 
-class ControllerLink final : public excavator::app::ControllerIo {
+class ControllerLink final : public hal::io::ControllerIo {
  public:
-  ControllerLink(can::CanBus& bus, excavator::app::LoopClock& clock);
+  ControllerLink(can::CanBus& bus, hal::io::LoopClock& clock);
 
-  void read_sensors(excavator::app::SensorSnapshot& out) override;
-  excavator::app::SensorSetStatus read_next_sensor_set(excavator::app::SensorSnapshot& out, std::int64_t deadline_ns,
+  void read_sensors(hal::io::SensorSnapshot& out) override;
+  hal::io::SensorSetStatus read_next_sensor_set(hal::io::SensorSnapshot& out, std::int64_t deadline_ns,
                                                        std::uint64_t subinterval) override;
   void send_command(const excavator::model::CylinderForces& command_N) override;
   void send_syncs(std::uint32_t first_tick, std::uint32_t last_tick) override;
-  void send_status(const excavator::app::ControllerStatusReport& status) override;
+  void send_status(const hal::io::ControllerStatusReport& status) override;
 
   const RejectionCounters& rejections() const { return rejections_; }
   const SendCounters& sends() const { return sends_; }
@@ -39,7 +40,7 @@ class ControllerLink final : public excavator::app::ControllerIo {
  private:
   void drain();
   bool next_frame(can::CanFrame& frame);
-  void hand_over(excavator::app::SensorSnapshot& out);
+  void hand_over(hal::io::SensorSnapshot& out);
   /// A sensor frame accepted with alive counter `counter`; commits the set once its three
   /// frames carry the same counter (readings of one subinterval are never mixed).
   void stage(std::uint8_t counter);
@@ -47,18 +48,18 @@ class ControllerLink final : public excavator::app::ControllerIo {
   void accept(const can::CanFrame& frame);
 
   can::CanBus& bus_;
-  excavator::app::LoopClock& clock_;
+  hal::io::LoopClock& clock_;
   protocol::MessageReceiver<protocol::EncoderBoomArm> boom_arm_rx_{3, 0};
   protocol::MessageReceiver<protocol::EncoderBucket> bucket_rx_{3, 0};
   protocol::MessageReceiver<protocol::BucketForce> force_rx_{3, 0};
   protocol::MessageReceiver<protocol::PlantStatus> plant_status_rx_{15, 0};
   std::uint64_t frames_seen_ = 0;  // the E2E receivers' notion of time (timeouts are the app's)
-  excavator::app::SensorSnapshot pending_;
+  hal::io::SensorSnapshot pending_;
   // The set being assembled: values and which of the three frames arrived, for one counter.
   struct StagedSet {
     int counter = -1;
     bool boom_arm = false, bucket = false, force = false;
-    excavator::control::SensorReading reading;
+    hal::io::SensorReading reading;
   } staged_;
   bool complete_since_read_ = false;  // a set was committed since the last hand-over
   int last_committed_counter_ = -1;

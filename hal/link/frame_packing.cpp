@@ -2,7 +2,7 @@
 
 namespace hal::link {
 
-SensorMessages to_messages(const excavator::plant::PlantSensors& sensors) {
+SensorMessages to_messages(const hal::io::SensorReading& sensors) {
   SensorMessages m;
   m.boom_arm.theta2_rad = sensors.theta_rad(0);
   m.boom_arm.theta3_rad = sensors.theta_rad(1);

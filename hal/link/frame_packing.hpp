@@ -5,7 +5,7 @@
 /// and the generated message structs.
 #include <cstdint>
 
-#include "firmware/app/controller_state.hpp"
+#include "hal/io/node_state.hpp"
 #include "hal/can/can_bus.hpp"
 #include "hal/protocol/excavator_messages.hpp"
 #include "plant_sim/excavator_plant.hpp"
@@ -50,7 +50,7 @@ struct SensorMessages {
   protocol::EncoderBucket bucket;
   protocol::BucketForce force;
 };
-SensorMessages to_messages(const excavator::plant::PlantSensors& sensors);
+SensorMessages to_messages(const hal::io::SensorReading& sensors);
 protocol::CylinderCommand to_message(const excavator::model::CylinderForces& command_N);
 excavator::model::CylinderForces from_message(const protocol::CylinderCommand& msg);
 

@@ -7,14 +7,14 @@ namespace hal::link {
 
 namespace {
 
-using excavator::app::ControllerState;
-using excavator::app::FaultCode;
+using hal::io::ControllerState;
+using hal::io::FaultCode;
 
 }  // namespace
 
-PlantLink::PlantLink(can::CanBus& bus, excavator::app::LoopClock& clock) : bus_(bus), clock_(clock) {}
+PlantLink::PlantLink(can::CanBus& bus, hal::io::LoopClock& clock) : bus_(bus), clock_(clock) {}
 
-void PlantLink::accept(const can::CanFrame& frame, excavator::plant::PlantInputs& out) {
+void PlantLink::accept(const can::CanFrame& frame, hal::io::PlantInputs& out) {
   ++frames_seen_;
   const std::span<const std::uint8_t> bytes = frame.payload();
   FaultCode verdict = FaultCode::none;
@@ -53,8 +53,8 @@ void PlantLink::accept(const can::CanFrame& frame, excavator::plant::PlantInputs
   if (verdict != FaultCode::none) out.last_rejection = verdict;
 }
 
-void PlantLink::drain(excavator::plant::PlantInputs& out) {
-  out = excavator::plant::PlantInputs{};
+void PlantLink::drain(hal::io::PlantInputs& out) {
+  out = hal::io::PlantInputs{};
   can::CanFrame frame;
   while (bus_.receive(frame) == can::ReceiveStatus::frame) {
     if (in_blocks(kPlantListensTo, frame.id)) {
@@ -85,7 +85,7 @@ bool PlantLink::wait_for_input(std::int64_t deadline_ns) {
   }
 }
 
-void PlantLink::send_sensors(const excavator::plant::PlantSensors& sensors, std::uint64_t subinterval) {
+void PlantLink::send_sensors(const hal::io::SensorReading& sensors, std::uint64_t subinterval) {
   const SensorMessages m = to_messages(sensors);
   if (queued_ + 3 > kQueueFrames) flush();
   // One counter for the three frames of a subinterval: each message's counter still steps
@@ -109,7 +109,7 @@ void PlantLink::flush() {
 }
 
 
-void PlantLink::send_status(const excavator::plant::PlantStatusReport& status) {
+void PlantLink::send_status(const hal::io::PlantStatusReport& status) {
   flush();  // keeps the order: sensors queued before this status go out before it
   protocol::PlantStatus msg;
   msg.plant_state = static_cast<protocol::PlantState>(status.state);

@@ -5,39 +5,39 @@
 /// same encode policy. No allocation after construction.
 #include <cstdint>
 
-#include "firmware/app/controller_io.hpp"
+#include "hal/io/loop_clock.hpp"
 #include "hal/can/can_bus.hpp"
 #include "hal/link/frame_packing.hpp"
 #include "hal/link/receive_verdict.hpp"
 #include "hal/protocol/excavator_messages.hpp"
 #include "hal/protocol/message_receiver.hpp"
-#include "plant_sim/plant_io.hpp"
+#include "hal/io/plant_io.hpp"
 
 namespace hal::link {
 
-class PlantLink final : public excavator::plant::PlantIo {
+class PlantLink final : public hal::io::PlantIo {
  public:
-  PlantLink(can::CanBus& bus, excavator::app::LoopClock& clock);
+  PlantLink(can::CanBus& bus, hal::io::LoopClock& clock);
 
-  void drain(excavator::plant::PlantInputs& out) override;
+  void drain(hal::io::PlantInputs& out) override;
   bool wait_for_input(std::int64_t deadline_ns) override;
-  void send_sensors(const excavator::plant::PlantSensors& sensors, std::uint64_t subinterval) override;
-  void send_status(const excavator::plant::PlantStatusReport& status) override;
+  void send_sensors(const hal::io::SensorReading& sensors, std::uint64_t subinterval) override;
+  void send_status(const hal::io::PlantStatusReport& status) override;
   void flush() override;
 
   const RejectionCounters& rejections() const { return rejections_; }
   const SendCounters& sends() const { return sends_; }
 
  private:
-  void accept(const can::CanFrame& frame, excavator::plant::PlantInputs& out);
+  void accept(const can::CanFrame& frame, hal::io::PlantInputs& out);
 
   can::CanBus& bus_;
-  excavator::app::LoopClock& clock_;
+  hal::io::LoopClock& clock_;
   protocol::MessageReceiver<protocol::CylinderCommand> command_rx_{3, 0};
   protocol::MessageReceiver<protocol::Sync> sync_rx_{3, 0};
   protocol::MessageReceiver<protocol::ControllerStatus> status_rx_{15, 0};
   std::uint64_t frames_seen_ = 0;
-  excavator::plant::PlantInputs sticky_;  // what persists between drains (controller status)
+  hal::io::PlantInputs sticky_;  // what persists between drains (controller status)
   RejectionCounters rejections_;
   SendCounters sends_;
   std::uint8_t status_counter_ = 0;

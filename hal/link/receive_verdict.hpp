@@ -3,7 +3,7 @@
 /// the same way on both sides of the bus.
 #include <cstdint>
 
-#include "firmware/app/controller_state.hpp"
+#include "hal/io/node_state.hpp"
 #include "hal/protocol/message_receiver.hpp"
 
 namespace hal::link {
@@ -25,9 +25,9 @@ void add(std::uint32_t& counter, std::uint32_t amount);
 
 /// What a frame's verdict means for the status frame: none when usable.
 template <typename Message>
-excavator::app::FaultCode classify(const protocol::Received<Message>& r, RejectionCounters& rejections) {
+hal::io::FaultCode classify(const protocol::Received<Message>& r, RejectionCounters& rejections) {
   using protocol::E2eStatus;
-  using excavator::app::FaultCode;
+  using hal::io::FaultCode;
   switch (r.e2e) {
     case E2eStatus::ok:
     case E2eStatus::initial:

@@ -4,11 +4,11 @@
 /// never from the last wake-up), interrupted sleeps resumed.
 #include <cstdint>
 
-#include "firmware/app/controller_io.hpp"
+#include "hal/io/loop_clock.hpp"
 
 namespace hal::os {
 
-class MonotonicClock final : public excavator::app::LoopClock {
+class MonotonicClock final : public hal::io::LoopClock {
  public:
   std::int64_t now_ns() override;
   void sleep_until(std::int64_t t_ns) override;

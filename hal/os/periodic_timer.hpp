@@ -4,11 +4,11 @@
 /// passed, which keeps the per-subinterval system calls to a minimum (see PlantTicker).
 #include <cstdint>
 
-#include "plant_sim/plant_io.hpp"
+#include "hal/io/plant_ticker.hpp"
 
 namespace hal::os {
 
-class PeriodicTimer final : public excavator::plant::PlantTicker {
+class PeriodicTimer final : public hal::io::PlantTicker {
  public:
   PeriodicTimer();
   ~PeriodicTimer() override;

@@ -22,7 +22,7 @@
 
 #include "firmware/control/dig_task.hpp"
 #include "plant_sim/excavator_plant.hpp"
-#include "tools/common/config_file.hpp"
+#include "firmware/config/config_file.hpp"
 #include "tools/excavator_sim/simulation.hpp"
 
 namespace excavator::bench {
@@ -33,7 +33,7 @@ config::Scenario scenario_from_arg(std::int64_t bilayered) {
 }
 
 config::DigConfiguration default_configuration(std::int64_t reduced_model) {
-  config::DigConfiguration c = tools::load_dig_configuration(std::nullopt);
+  config::DigConfiguration c = config::load_dig_configuration(std::nullopt);
   c.controller.reduced_model = reduced_model != 0;
   return c;
 }
@@ -76,8 +76,8 @@ void BM_CoreLoop(benchmark::State& state) {
     plant::ExcavatorPlant plant(cfg.plant, soil, cfg.timing.subinterval_s, plan->at(0).theta_rad);
     control::ControlOutput out;
     for (std::uint64_t tick = 0; tick < ticks; ++tick) {
-      const plant::PlantSensors sensed = plant.sensors();
-      if (task.on_subinterval(tick, control::SensorReading{sensed.theta_rad, sensed.bucket_force}, out)) {
+      const hal::io::SensorReading sensed = plant.sensors();
+      if (task.on_subinterval(tick, hal::io::SensorReading{sensed.theta_rad, sensed.bucket_force}, out)) {
         plant.set_command(out.command_N);
       }
       plant.step();

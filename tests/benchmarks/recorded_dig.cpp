@@ -8,7 +8,7 @@
 #include <utility>
 
 #include "firmware/control/dig_task.hpp"
-#include "tools/common/config_file.hpp"
+#include "firmware/config/config_file.hpp"
 
 namespace excavator::bench {
 namespace {
@@ -23,7 +23,7 @@ namespace {
 std::unique_ptr<RecordedDig> record(config::Scenario scenario, model::CoriolisModel coriolis) {
   auto dig = std::make_unique<RecordedDig>();
   dig->scenario = scenario;
-  dig->config = tools::load_dig_configuration(std::nullopt);
+  dig->config = config::load_dig_configuration(std::nullopt);
   dig->config.controller.reduced_model = coriolis == model::CoriolisModel::neglected;
   if (!config::controller_settings(dig->config.controller, dig->settings)) give_up("invalid controller gains");
   dig->plan = std::make_unique<control::DesiredTrajectory>();
@@ -45,8 +45,8 @@ std::unique_ptr<RecordedDig> record(config::Scenario scenario, model::CoriolisMo
   control::ControlOutput out;
   const std::uint64_t ticks = static_cast<std::uint64_t>(n) * static_cast<std::uint64_t>(per_sample);
   for (std::uint64_t tick = 0; tick < ticks; ++tick) {
-    const plant::PlantSensors sensed = plant.sensors();
-    if (task.on_subinterval(tick, control::SensorReading{sensed.theta_rad, sensed.bucket_force}, out)) {
+    const hal::io::SensorReading sensed = plant.sensors();
+    if (task.on_subinterval(tick, hal::io::SensorReading{sensed.theta_rad, sensed.bucket_force}, out)) {
       if (out.status != control::ControlStatus::ok) give_up("the controller faulted during the recorded dig");
       plant.set_command(out.command_N);
       dig->measurements.push_back(task.last_measurement());

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "hal/can/candump_log.hpp"
-#include "tools/common/allocation_counter.hpp"
+#include "hal/os/allocation_counter.hpp"
 #include "tests/hal_can/status_printing.hpp"
 
 namespace hal::can {
@@ -336,14 +336,14 @@ TEST(SocketCanBus, AnInterfaceThatIsDownIsReportedAtOpenAndOnSend) {
 }
 
 TEST(SocketCanBus, SendReceiveWaitAndHealthAllocateNothing) {
-  ASSERT_TRUE(excavator::tools::heap_allocations_counted()) << "link excavator_allocation_counter";
+  ASSERT_TRUE(hal::os::heap_allocations_counted()) << "link excavator_allocation_counter";
   const std::string iface = interface_name();
   OPEN_OR_FAIL(controller, iface, only({0x6AB}));
   OPEN_OR_FAIL(plant, iface, only({0x6AC}));
   const CanFrame command = frame(0x6AC, {1, 2, 3, 4, 5, 6, 7, 8});
   const CanFrame encoders = frame(0x6AB, {8, 7, 6, 5, 4, 3, 2, 1});
   std::uint64_t moved = 0;
-  const std::uint64_t before = excavator::tools::heap_allocations();
+  const std::uint64_t before = hal::os::heap_allocations();
   for (int tick = 0; tick < 200; ++tick) {
     moved += controller.send(command) == SendStatus::ok ? 1U : 0U;
     moved += plant.send(encoders) == SendStatus::ok ? 1U : 0U;
@@ -354,7 +354,7 @@ TEST(SocketCanBus, SendReceiveWaitAndHealthAllocateNothing) {
     while (controller.receive(received) == ReceiveStatus::frame) ++moved;
     moved += controller.health().frames_received > 0 ? 1U : 0U;
   }
-  const std::uint64_t after = excavator::tools::heap_allocations();
+  const std::uint64_t after = hal::os::heap_allocations();
   EXPECT_EQ(after - before, 0U) << "heap allocations during 200 ticks over SocketCAN";
   EXPECT_EQ(moved, 200U * 7U) << "the loop really moved its frames";
 }

@@ -10,7 +10,7 @@
 #include <thread>
 #include <vector>
 
-#include "tools/common/allocation_counter.hpp"
+#include "hal/os/allocation_counter.hpp"
 #include "tests/hal_can/status_printing.hpp"
 
 namespace hal::can {
@@ -213,14 +213,14 @@ TEST(VirtualBus, EndpointsDetachWhenDestroyed) {
 }
 
 TEST(VirtualBus, SendReceiveWaitAndHealthAllocateNothing) {
-  ASSERT_TRUE(excavator::tools::heap_allocations_counted()) << "link excavator_allocation_counter";
+  ASSERT_TRUE(hal::os::heap_allocations_counted()) << "link excavator_allocation_counter";
   VirtualBus bus;
   VirtualBusEndpoint controller(bus, IdFilter::only({0x101, 0x102}).value(), 16);
   VirtualBusEndpoint plant(bus, IdFilter::only({0x201}).value(), 16);
   const CanFrame command = frame(0x201, {1, 2, 3, 4, 5, 6, 7, 8});
   const CanFrame encoders = frame(0x101, {8, 7, 6, 5, 4, 3, 2, 1});
   std::uint64_t frames_moved = 0;
-  const std::uint64_t before = excavator::tools::heap_allocations();
+  const std::uint64_t before = hal::os::heap_allocations();
   for (int tick = 0; tick < 1000; ++tick) {
     bus.advance_time_ns(1'000'000);
     frames_moved += controller.send(command) == SendStatus::ok ? 1U : 0U;
@@ -231,7 +231,7 @@ TEST(VirtualBus, SendReceiveWaitAndHealthAllocateNothing) {
     frames_moved += plant.wait_readable(0) == WaitStatus::timeout ? 1U : 0U;
     frames_moved += controller.health().frames_received > 0 ? 1U : 0U;
   }
-  const std::uint64_t after = excavator::tools::heap_allocations();
+  const std::uint64_t after = hal::os::heap_allocations();
   EXPECT_EQ(after - before, 0U) << "heap allocations during 1000 ticks of bus traffic";
   EXPECT_EQ(frames_moved, 6000U) << "the loop really moved the frames it was meant to";
 }

@@ -7,7 +7,7 @@
 
 #include "hal/protocol/excavator_messages.hpp"
 #include "hal/protocol/message_receiver.hpp"
-#include "tools/common/allocation_counter.hpp"
+#include "hal/os/allocation_counter.hpp"
 
 namespace {
 
@@ -32,13 +32,13 @@ std::uint32_t exercise(std::uint64_t ticks) {
 }
 
 TEST(ProtocolAllocations, PackUnpackAndReceiveAllocateNothing) {
-  ASSERT_TRUE(excavator::tools::heap_allocations_counted()) << "allocation counter not linked in";
+  ASSERT_TRUE(hal::os::heap_allocations_counted()) << "allocation counter not linked in";
   constexpr std::uint64_t kTicks = 2000;
-  const std::uint64_t before = excavator::tools::heap_allocations();
+  const std::uint64_t before = hal::os::heap_allocations();
   const std::uint32_t usable =
       std::apply([](auto... message) { return (exercise<decltype(message)>(kTicks) + ...); },
                  hal::protocol::MessageTypes{});
-  const std::uint64_t after = excavator::tools::heap_allocations();
+  const std::uint64_t after = hal::os::heap_allocations();
   EXPECT_EQ(after - before, 0U) << "heap allocations in the protocol's hot path";
   EXPECT_EQ(usable, kTicks * std::tuple_size_v<hal::protocol::MessageTypes>)
       << "every frame must have gone the whole way (else the loop proved little)";

@@ -8,7 +8,7 @@
 
 #include "firmware/model/hydraulic_cylinders.hpp"
 #include "hal/protocol/excavator_messages.hpp"
-#include "tools/common/config_file.hpp"
+#include "firmware/config/config_file.hpp"
 
 namespace {
 
@@ -39,7 +39,7 @@ TEST(ProtocolFitsMachine, EncoderLimitsEncloseTheJointLimitsWithMargin) {
   // The plant stops each joint at its limit; the bus must carry that angle and a margin for an
   // encoder that reads slightly beyond it, or normal digging near a stop would be a fault.
   constexpr double kMargin_rad = 0.1;
-  const auto configuration = excavator::tools::load_dig_configuration(std::nullopt);
+  const auto configuration = excavator::config::load_dig_configuration(std::nullopt);
   for (const auto* model : {&configuration.nominal, &configuration.plant.model}) {
     for (int joint = 0; joint < 3; ++joint) {
       const SignalInfo& signal = encoder_signal(joint);
@@ -52,7 +52,7 @@ TEST(ProtocolFitsMachine, EncoderLimitsEncloseTheJointLimitsWithMargin) {
 TEST(ProtocolFitsMachine, CommandLimitsEncloseTheCylinderForceLimits) {
   // The controller saturates its command at the cylinders' pressure limits; those must fit the
   // DBC limits so that pack() never has to clamp (a clamped frame is not sent).
-  const auto configuration = excavator::tools::load_dig_configuration(std::nullopt);
+  const auto configuration = excavator::config::load_dig_configuration(std::nullopt);
   const auto limits = excavator::model::cylinder_force_limits(configuration.nominal.hydraulics);
   for (std::size_t cylinder = 0; cylinder < 3; ++cylinder) {
     const SignalInfo& signal = CylinderCommand::kSignals[cylinder];

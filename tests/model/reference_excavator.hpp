@@ -5,12 +5,12 @@
 /// wrong default in the TOML file is caught rather than silently reused as the expectation.
 #include <optional>
 
-#include "tools/common/config_file.hpp"
+#include "firmware/config/config_file.hpp"
 
 namespace excavator::testing {
 
 inline const config::DigConfiguration& reference_configuration() {
-  static const config::DigConfiguration configuration = tools::load_dig_configuration(std::nullopt);
+  static const config::DigConfiguration configuration = config::load_dig_configuration(std::nullopt);
   return configuration;
 }
 

@@ -172,7 +172,7 @@ TEST(EnergyConservation, FrictionlessPlantUnderConstantCylinderForcesConservesTo
   plant::ExcavatorPlant plant(plant_config, no_soil, kStep_s, theta_star + JointVector(0.05, -0.05, 0.05));
   plant.set_command(holding_N);
   const auto energy = [&] {
-    const plant::PlantState& s = plant.state();
+    const plant::MachineState& s = plant.state();
     return kinetic_energy_J(p, s.theta_rad, s.theta_dot_rad_s, 0.0) + potential_energy_J(p, s.theta_rad, 0.0) -
            holding_N.dot(cylinder_state(p.hydraulics, s.theta_rad).length_m);
   };
@@ -182,7 +182,7 @@ TEST(EnergyConservation, FrictionlessPlantUnderConstantCylinderForcesConservesTo
   for (int k = 0; k < kStepsIn2s; ++k) {
     plant.step();
     max_error_J = std::max(max_error_J, std::abs(energy() - e0));
-    const plant::PlantState& s = plant.state();
+    const plant::MachineState& s = plant.state();
     max_kinetic_J = std::max(max_kinetic_J, kinetic_energy_J(p, s.theta_rad, s.theta_dot_rad_s, 0.0));
   }
   EXPECT_EQ(plant.end_stop_hits(), 0U);

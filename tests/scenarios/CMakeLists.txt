@@ -43,7 +43,7 @@ target_include_directories(excavator_loop_eigen_no_malloc PUBLIC ${PROJECT_SOURC
 target_compile_definitions(excavator_loop_eigen_no_malloc PUBLIC ${firmware_definitions} EIGEN_RUNTIME_NO_MALLOC)
 # -UNDEBUG follows the build type's -DNDEBUG on the command line and cancels it.
 target_compile_options(excavator_loop_eigen_no_malloc PUBLIC -UNDEBUG)
-target_link_libraries(excavator_loop_eigen_no_malloc PUBLIC Eigen3::Eigen)
+target_link_libraries(excavator_loop_eigen_no_malloc PUBLIC excavator_hal_io Eigen3::Eigen)
 excavator_target_defaults(excavator_loop_eigen_no_malloc)
 
 # The object library comes first on the link line, so the firmware and plant symbols resolve to

@@ -2,7 +2,7 @@
 
 #include <optional>
 
-#include "tools/common/config_file.hpp"
+#include "firmware/config/config_file.hpp"
 
 namespace excavator::scenario_tests {
 
@@ -26,7 +26,7 @@ std::vector<DigCase> every_case() {
 }
 
 const config::DigConfiguration& default_configuration() {
-  static const config::DigConfiguration defaults = tools::load_dig_configuration(std::nullopt);
+  static const config::DigConfiguration defaults = config::load_dig_configuration(std::nullopt);
   return defaults;
 }
 

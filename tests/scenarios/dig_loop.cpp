@@ -30,8 +30,8 @@ DigLoopOutcome DigLoop::run() {
   const auto ticks = samples * static_cast<std::uint64_t>(config_.timing.subintervals_per_sample());
   control::ControlOutput out;
   for (std::uint64_t tick = 0; tick < ticks; ++tick) {
-    const plant::PlantSensors sensed = plant_->sensors();
-    const control::SensorReading reading{sensed.theta_rad, sensed.bucket_force};
+    const hal::io::SensorReading sensed = plant_->sensors();
+    const hal::io::SensorReading reading{sensed.theta_rad, sensed.bucket_force};
     if (task_->on_subinterval(tick, reading, out)) {
       plant_->set_command(out.command_N);
       ++outcome.samples_commanded;

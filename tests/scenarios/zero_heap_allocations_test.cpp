@@ -9,7 +9,7 @@
 
 #include "tests/scenarios/dig_loop.hpp"
 #include "tests/scenarios/simulated_dig.hpp"
-#include "tools/common/allocation_counter.hpp"
+#include "hal/os/allocation_counter.hpp"
 
 namespace excavator::scenario_tests {
 namespace {
@@ -18,14 +18,14 @@ namespace {
 void* volatile g_allocation_sink = nullptr;
 
 TEST(HeapAllocationCounter, CountsOperatorNewAndMalloc) {
-  ASSERT_TRUE(tools::heap_allocations_counted()) << "the counter is not linked into this binary";
-  const std::uint64_t before = tools::heap_allocations();
+  ASSERT_TRUE(hal::os::heap_allocations_counted()) << "the counter is not linked into this binary";
+  const std::uint64_t before = hal::os::heap_allocations();
   g_allocation_sink = ::operator new(64);
   ::operator delete(g_allocation_sink);
-  const std::uint64_t after_new = tools::heap_allocations();
+  const std::uint64_t after_new = hal::os::heap_allocations();
   g_allocation_sink = std::malloc(64);
   std::free(g_allocation_sink);
-  const std::uint64_t after_malloc = tools::heap_allocations();
+  const std::uint64_t after_malloc = hal::os::heap_allocations();
   EXPECT_EQ(after_new - before, 1U) << "operator new must count once";
   EXPECT_EQ(after_malloc - after_new, 1U) << "malloc must count once";
 }
@@ -34,9 +34,9 @@ class ZeroHeapAllocations : public ::testing::TestWithParam<DigCase> {};
 
 TEST_P(ZeroHeapAllocations, FullDigAllocatesNothingAfterInitialisation) {
   DigLoop loop(configuration_for(GetParam().controller_model), GetParam().scenario);  // may allocate
-  const std::uint64_t before = tools::heap_allocations();
+  const std::uint64_t before = hal::os::heap_allocations();
   const DigLoopOutcome outcome = loop.run();
-  const std::uint64_t after = tools::heap_allocations();
+  const std::uint64_t after = hal::os::heap_allocations();
   EXPECT_EQ(after - before, 0U) << "heap allocations during the loop of " << outcome.samples_commanded << " samples";
   // The loop must really have dug: every sample commanded, no fault, soil cut where there is soil.
   EXPECT_EQ(outcome.plan_samples_commanded, 200U);
@@ -53,7 +53,7 @@ TEST_P(ZeroHeapAllocations, FullDigAllocatesNothingAfterInitialisation) {
 TEST_P(ZeroHeapAllocations, SimulationSummaryReportsNoAllocationsInItsLoop) {
   // run_simulation measures the same thing around its own loop (heap_allocations_in_loop in
   // summary.json); with the counter linked that figure is a measurement, not a default zero.
-  ASSERT_TRUE(tools::heap_allocations_counted());
+  ASSERT_TRUE(hal::os::heap_allocations_counted());
   const tools::SimulationRun run = run_default_dig(GetParam());
   EXPECT_EQ(run.summary.heap_allocations_in_loop, 0U);
   EXPECT_EQ(run.rows.size(), 200U);

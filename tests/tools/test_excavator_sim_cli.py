@@ -43,7 +43,7 @@ SAMPLE_PERIOD_S = 0.01
 BUCKET_VOLUME_M3 = 0.9
 
 USAGE_ERROR = 2        # bad option or configuration
-SETUP_ERROR = 3        # the configuration cannot be run
+SETUP_ERROR = 2  # a configuration that cannot be run is a bad configuration
 OUTPUT_ERROR = 4       # output not written
 TABLE_NOT_MET = 1      # --check and the table is not met
 

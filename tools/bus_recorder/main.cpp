@@ -16,8 +16,8 @@
 #include "hal/can/candump_log.hpp"
 #include "hal/can/linux/socket_can_bus.hpp"
 #include "hal/os/monotonic_clock.hpp"
-#include "tools/common/command_line.hpp"
-#include "tools/hil/hil_support.hpp"
+#include "firmware/program/program_main.hpp"
+#include "hal/os/stop_signal.hpp"
 
 namespace {
 
@@ -31,6 +31,7 @@ options:
   --can IFACE      CAN interface (default vcan0)
   --period-ms MS   how often the receive queue is drained (default 5)
   --help           this text
+  --version        the version and the git revision this program was built from
 
 exit codes: 0 recorded; 1 frames were lost (queue overflow; the log is incomplete);
             2 bad option; 4 FILE cannot be written; 5 the interface cannot be opened.
@@ -40,17 +41,13 @@ exit codes: 0 recorded; 1 frames were lost (queue overflow; the log is incomplet
 
 int main(int argc, char** argv) {
   using namespace excavator;
-  try {
-    const tools::CommandLine cli(argc, argv, {"out", "can", "period-ms"}, {"help"});
-    if (cli.flag("help")) {
-      std::cout << kUsage;
-      return 0;
-    }
-    if (!cli.positional().empty()) throw tools::UsageError("unexpected argument '" + cli.positional().front() + "'");
+  const program::ProgramInfo info{"excavator-bus-recorder", kUsage, {"out", "can", "period-ms"}, {}};
+  return program::run_program(info, argc, argv, [](const program::CommandLine& cli) {
+    if (!cli.positional().empty()) throw program::UsageError("unexpected argument '" + cli.positional().front() + "'");
     const auto out = cli.value("out");
-    if (!out) throw tools::UsageError("--out FILE is required");
+    if (!out) throw program::UsageError("--out FILE is required");
     const double period_ms = cli.number("period-ms").value_or(5.0);
-    if (!(period_ms > 0.0 && period_ms <= 1000.0)) throw tools::UsageError("--period-ms must be in (0, 1000]");
+    if (!(period_ms > 0.0 && period_ms <= 1000.0)) throw program::UsageError("--period-ms must be in (0, 1000]");
     const std::string iface = cli.value_or("can", "vcan0");
 
     hal::can::SocketCanOptions options;
@@ -62,13 +59,13 @@ int main(int argc, char** argv) {
     }
     hal::can::SocketCanBus bus = std::move(opened).value();
     auto writer = hal::can::CandumpLogWriter::for_interface(iface);
-    if (!writer) throw tools::UsageError("bad interface name '" + iface + "'");
+    if (!writer) throw program::UsageError("bad interface name '" + iface + "'");
     std::ofstream file(*out, std::ios::binary | std::ios::trunc);
     if (!file) {
       std::cerr << "excavator-bus-recorder: cannot write " << *out << '\n';
       return 4;
     }
-    tools::install_stop_signals();
+    hal::os::install_stop_signals();
 
     std::string text;
     text.reserve(16 << 20);
@@ -91,7 +88,7 @@ int main(int argc, char** argv) {
       }
     };
     std::int64_t next = clock.now_ns();
-    while (tools::g_stop_requested == 0) {
+    while (hal::os::g_stop_requested == 0) {
       next += period_ns;
       clock.sleep_until(next);
       drain();
@@ -111,11 +108,5 @@ int main(int argc, char** argv) {
     }
     std::cerr << '\n';
     return 0;
-  } catch (const tools::UsageError& e) {
-    std::cerr << "excavator-bus-recorder: " << e.what() << "\n(see excavator-bus-recorder --help)\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "excavator-bus-recorder: " << e.what() << '\n';
-    return 4;
-  }
+  });
 }

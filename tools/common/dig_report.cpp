@@ -1,5 +1,7 @@
 #include "tools/common/dig_report.hpp"
 
+#include "firmware/program/json_writer.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -8,6 +10,9 @@
 #include <stdexcept>
 
 namespace excavator::tools {
+
+using program::json_number;
+
 namespace {
 
 std::ofstream open_for_writing(const std::filesystem::path& file) {
@@ -33,13 +38,6 @@ std::string triple(const std::array<double, 3>& v) {
 }
 
 }  // namespace
-
-std::string json_number(double value) {
-  if (!std::isfinite(value)) return "null";
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  return std::string(buffer, result.ptr);
-}
 
 void write_trajectory_csv(const std::filesystem::path& dir, const std::vector<SampleRecord>& rows) {
   const std::filesystem::path file = dir / "trajectory.csv";

@@ -21,7 +21,4 @@ void write_summary_json(const std::filesystem::path& dir, const DigSummary& summ
 /// The table a person reads: each joint's ‖e_i‖₂/N beside the paper's, and the verdict.
 void print_error_table(std::ostream& out, const DigSummary& summary);
 
-/// Shortest text that reads back to the same double (std::to_chars), "null" for non-finite.
-std::string json_number(double value);
-
 }  // namespace excavator::tools

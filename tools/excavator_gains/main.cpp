@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "firmware/control/gain_design.hpp"
-#include "tools/common/command_line.hpp"
+#include "firmware/program/program_main.hpp"
 
 namespace {
 constexpr const char* kUsage = R"(usage: excavator-gains [--overshoot FRACTION] [--settling-time SECONDS] [--json]
@@ -15,22 +15,20 @@ Defaults are the paper's: --overshoot 0.10 --settling-time 0.1 (zeta 0.5912, wn 
   --overshoot F       peak overshoot as a fraction in (0, 1): 0.10 for 10 %
   --settling-time S   2 % settling time in seconds, > 0
   --json              print one JSON object instead of text
+  --help              this text
+  --version           the version and the git revision this program was built from
 exit codes: 0 done; 2 bad option or specification.
 )";
 }
 
 int main(int argc, char** argv) {
   using namespace excavator;
-  try {
-    const tools::CommandLine cli(argc, argv, {"overshoot", "settling-time"}, {"json", "help"});
-    if (cli.flag("help")) {
-      std::cout << kUsage;
-      return 0;
-    }
-    if (!cli.positional().empty()) throw tools::UsageError("unexpected argument '" + cli.positional().front() + "'");
+  const program::ProgramInfo info{"excavator-gains", kUsage, {"overshoot", "settling-time"}, {"json"}};
+  return program::run_program(info, argc, argv, [](const program::CommandLine& cli) {
+    if (!cli.positional().empty()) throw program::UsageError("unexpected argument '" + cli.positional().front() + "'");
     control::TransientSpec spec{cli.number("overshoot").value_or(0.10), cli.number("settling-time").value_or(0.1)};
     const control::GainDesign d = control::design_pd_gains(spec);
-    if (d.status != control::GainDesignStatus::ok) throw tools::UsageError(control::to_string(d.status));
+    if (d.status != control::GainDesignStatus::ok) throw program::UsageError(control::to_string(d.status));
     if (cli.flag("json")) {
       std::printf("{\"overshoot_fraction\": %.17g, \"settling_time_s\": %.17g, \"damping_ratio\": %.17g, "
                   "\"natural_frequency_rad_s\": %.17g, \"kp_1_s2\": %.17g, \"kv_1_s\": %.17g}\n",
@@ -44,8 +42,5 @@ int main(int argc, char** argv) {
       std::printf("  Kp = wn^2         = %.4f 1/s^2\n  Kv = 2 zeta wn    = %.4f 1/s\n", d.gains.kp_1_s2, d.gains.kv_1_s);
     }
     return 0;
-  } catch (const std::exception& e) {
-    std::cerr << "excavator-gains: " << e.what() << "\n(see excavator-gains --help)\n";
-    return 2;
-  }
+  });
 }

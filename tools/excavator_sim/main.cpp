@@ -2,9 +2,9 @@
 #include <filesystem>
 #include <iostream>
 
-#include "tools/common/command_line.hpp"
-#include "tools/common/config_file.hpp"
-#include "tools/common/dig_options.hpp"
+#include "firmware/program/program_main.hpp"
+#include "firmware/config/config_file.hpp"
+#include "firmware/program/dig_options.hpp"
 #include "tools/common/dig_report.hpp"
 #include "tools/excavator_sim/simulation.hpp"
 
@@ -26,24 +26,21 @@ options:
   --check           exit 1 unless every joint meets the paper's table
   --quiet           print nothing but errors
   --help            this text
+  --version         the version and the git revision this program was built from
 
-exit codes: 0 done; 1 --check and the table is not met; 2 bad option or configuration;
-            3 the configuration cannot be run (e.g. an unreachable path); 4 output not written.
+exit codes: 0 done; 1 --check and the table is not met; 2 bad option or configuration (also one
+            that cannot be run, e.g. an unreachable path); 4 output not written.
 )";
 
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace excavator;
-  try {
-    const tools::CommandLine cli(argc, argv, {"scenario", "config", "out"}, {"reduced-model", "check", "quiet", "help"});
-    if (cli.flag("help")) {
-      std::cout << kUsage;
-      return 0;
-    }
-    if (!cli.positional().empty()) throw tools::UsageError("unexpected argument '" + cli.positional().front() + "'");
-    const config::Scenario scenario = tools::scenario_option(cli);
-    config::DigConfiguration cfg = tools::load_dig_configuration(tools::config_option(cli));
+  const program::ProgramInfo info{"excavator-sim", kUsage, {"scenario", "config", "out"}, {"reduced-model", "check", "quiet"}};
+  return program::run_program(info, argc, argv, [](const program::CommandLine& cli) {
+    if (!cli.positional().empty()) throw program::UsageError("unexpected argument '" + cli.positional().front() + "'");
+    const config::Scenario scenario = program::scenario_option(cli);
+    config::DigConfiguration cfg = config::load_dig_configuration(program::config_option(cli));
     if (cli.flag("reduced-model")) cfg.controller.reduced_model = true;
 
     const tools::SimulationRun run = tools::run_simulation(cfg, scenario);
@@ -67,17 +64,5 @@ int main(int argc, char** argv) {
     }
     if (cli.flag("check") && !tools::meets_paper_table(run.summary)) return 1;
     return 0;
-  } catch (const tools::UsageError& e) {
-    std::cerr << "excavator-sim: " << e.what() << "\n(see excavator-sim --help)\n";
-    return 2;
-  } catch (const tools::ConfigError& e) {
-    std::cerr << "excavator-sim: configuration error: " << e.what() << '\n';
-    return 2;
-  } catch (const tools::SetupError& e) {
-    std::cerr << "excavator-sim: " << e.what() << '\n';
-    return 3;
-  } catch (const std::exception& e) {
-    std::cerr << "excavator-sim: " << e.what() << '\n';
-    return 4;
-  }
+  });
 }

@@ -7,18 +7,18 @@
 #include "firmware/model/kinematics.hpp"
 #include "hal/link/bus_round_trip.hpp"
 #include "plant_sim/excavator_plant.hpp"
-#include "tools/common/allocation_counter.hpp"
+#include "hal/os/allocation_counter.hpp"
 #include "tools/common/paper_reference.hpp"
-#include "tools/common/stroke_plan.hpp"
+#include "firmware/program/stroke_plan.hpp"
 
 namespace excavator::tools {
 
 SimulationRun run_simulation(const config::DigConfiguration& config, config::Scenario scenario) {
   // Initialisation: everything that allocates happens here, before the loop.
-  const std::unique_ptr<control::DesiredTrajectory> plan = plan_stroke(config, scenario);
+  const std::unique_ptr<control::DesiredTrajectory> plan = program::plan_stroke(config, scenario);
   control::ControllerSettings settings;
   if (!config::controller_settings(config.controller, settings)) {
-    throw SetupError("invalid controller transient specification");
+    throw program::SetupError("invalid controller transient specification");
   }
   const control::DiggingController controller(config.nominal, settings);
   const int per_sample = config.timing.subintervals_per_sample();
@@ -35,9 +35,9 @@ SimulationRun run_simulation(const config::DigConfiguration& config, config::Sce
   const std::uint64_t ticks = static_cast<std::uint64_t>(n + static_cast<std::size_t>(task.hold_samples())) *
                               static_cast<std::uint64_t>(per_sample);
 
-  const std::uint64_t allocations_before = heap_allocations();
+  const std::uint64_t allocations_before = hal::os::heap_allocations();
   control::ControlOutput out;
-  control::SensorReading reading;  // a reading the bus could not carry leaves the last one
+  hal::io::SensorReading reading;  // a reading the bus could not carry leaves the last one
   for (std::uint64_t tick = 0; tick < ticks; ++tick) {
     // Readings and commands take the bus's path through the DBC codec, as in the HIL run.
     if (!hal::link::round_trip_sensors(plant.sensors(), reading)) ++run.unencodable_frames;
@@ -75,7 +75,7 @@ SimulationRun run_simulation(const config::DigConfiguration& config, config::Sce
     }
     plant.step();
   }
-  const std::uint64_t allocations_after = heap_allocations();
+  const std::uint64_t allocations_after = hal::os::heap_allocations();
 
   run.end_stop_hits = plant.end_stop_hits();
   DigSummary& s = run.summary;

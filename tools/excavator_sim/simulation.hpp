@@ -8,7 +8,7 @@
 
 #include "firmware/config/dig_configuration.hpp"
 #include "tools/common/dig_record.hpp"
-#include "tools/common/stroke_plan.hpp"  // SetupError
+#include "firmware/program/stroke_plan.hpp"  // SetupError
 
 namespace excavator::tools {
 

@@ -13,13 +13,16 @@
 #include <sstream>
 
 #include "firmware/control/desired_trajectory.hpp"
-#include "tools/common/command_line.hpp"
-#include "tools/common/config_file.hpp"
-#include "tools/common/dig_options.hpp"
-#include "tools/common/stroke_plan.hpp"
+#include "firmware/program/program_main.hpp"
+#include "firmware/config/config_file.hpp"
+#include "firmware/program/dig_options.hpp"
+#include "firmware/program/stroke_plan.hpp"
 #include "tools/common/dig_report.hpp"
 #include "tools/common/paper_reference.hpp"
-#include "tools/hil/hil_support.hpp"
+#include "firmware/program/controller_log_file.hpp"
+#include "firmware/program/json_writer.hpp"
+#include "firmware/program/loop_statistics_json.hpp"
+#include "plant_sim/plant_log_file.hpp"
 
 namespace {
 
@@ -31,6 +34,18 @@ Builds DIR/trajectory.csv and DIR/summary.json (the keys of excavator-sim's, plu
 from DIR/controller_samples.csv, DIR/controller.json and DIR/plant_steps.csv written by
 excavator-controller --out DIR and excavator-plant --out DIR. Give the same --scenario,
 --config and --reduced-model as the run had.
+
+options:
+  --run DIR         the run's folder (required)
+  --mode MODE       the run's mode: realtime (default) or lockstep
+  --scenario NAME   the run's scenario: homogeneous (default), bilayered, free
+  --config FILE     the run's TOML overlay, if it had one
+  --reduced-model   the controller ran without Coriolis/centripetal terms
+  --out DIR         write there instead of into the run's folder
+  --check           exit 1 unless every joint meets the paper's table
+  --quiet           print nothing but errors
+  --help            this text
+  --version         the version and the git revision this program was built from
 
 exit codes: 0 written; 1 --check and the paper's table is not met; 2 bad option or
             configuration; 4 a log is missing or malformed, or the output cannot be written.
@@ -68,26 +83,21 @@ std::string json_member_text(const std::string& json, const std::string& key, co
 
 int main(int argc, char** argv) {
   using namespace excavator;
-  try {
-    const tools::CommandLine cli(argc, argv, {"run", "mode", "scenario", "config", "out"},
-                                 {"reduced-model", "check", "quiet", "help"});
-    if (cli.flag("help")) {
-      std::cout << kUsage;
-      return 0;
-    }
-    if (!cli.positional().empty()) throw tools::UsageError("unexpected argument '" + cli.positional().front() + "'");
+  const program::ProgramInfo info{"excavator-hil-report", kUsage, {"run", "mode", "scenario", "config", "out"}, {"reduced-model", "check", "quiet"}};
+  return program::run_program(info, argc, argv, [](const program::CommandLine& cli) {
+    if (!cli.positional().empty()) throw program::UsageError("unexpected argument '" + cli.positional().front() + "'");
     const auto run_dir = cli.value("run");
-    if (!run_dir) throw tools::UsageError("--run DIR is required");
-    const std::string mode = tools::mode_option(cli);
-    const config::Scenario scenario = tools::scenario_option(cli);
-    config::DigConfiguration cfg = tools::load_dig_configuration(tools::config_option(cli));
+    if (!run_dir) throw program::UsageError("--run DIR is required");
+    const std::string mode = program::mode_option(cli);
+    const config::Scenario scenario = program::scenario_option(cli);
+    config::DigConfiguration cfg = config::load_dig_configuration(program::config_option(cli));
     if (cli.flag("reduced-model")) cfg.controller.reduced_model = true;
 
-    const std::unique_ptr<control::DesiredTrajectory> plan = tools::plan_stroke(cfg, scenario);
+    const std::unique_ptr<control::DesiredTrajectory> plan = program::plan_stroke(cfg, scenario);
 
     const std::filesystem::path dir(*run_dir);
-    const auto controller = tools::read_controller_log(dir / "controller_samples.csv");
-    const auto plant = tools::read_plant_log(dir / "plant_steps.csv");
+    const auto controller = program::read_controller_log(dir / "controller_samples.csv");
+    const auto plant = plant::read_plant_log(dir / "plant_steps.csv");
     const std::string controller_json = read_text(dir / "controller.json");
     if (plant.empty()) throw std::runtime_error((dir / "plant_steps.csv").string() + ": no subinterval logged");
 
@@ -155,17 +165,5 @@ int main(int argc, char** argv) {
     if (!cli.flag("quiet")) tools::print_error_table(std::cout, s);
     if (cli.flag("check") && !tools::meets_paper_table(s)) return 1;
     return 0;
-  } catch (const tools::UsageError& e) {
-    std::cerr << "excavator-hil-report: " << e.what() << "\n(see excavator-hil-report --help)\n";
-    return 2;
-  } catch (const tools::ConfigError& e) {
-    std::cerr << "excavator-hil-report: configuration error: " << e.what() << '\n';
-    return 2;
-  } catch (const tools::SetupError& e) {
-    std::cerr << "excavator-hil-report: " << e.what() << '\n';
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "excavator-hil-report: " << e.what() << '\n';
-    return 4;
-  }
+  });
 }

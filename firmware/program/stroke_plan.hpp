@@ -8,7 +8,7 @@
 #include "firmware/config/dig_configuration.hpp"
 #include "firmware/control/desired_trajectory.hpp"
 
-namespace excavator::tools {
+namespace excavator::program {
 
 /// A configuration the firmware refuses at initialisation (e.g. an unreachable plan).
 class SetupError : public std::runtime_error {
@@ -21,4 +21,4 @@ class SetupError : public std::runtime_error {
 std::unique_ptr<control::DesiredTrajectory> plan_stroke(const config::DigConfiguration& config,
                                                         config::Scenario scenario);
 
-}  // namespace excavator::tools
+}  // namespace excavator::program

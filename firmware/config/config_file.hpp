@@ -17,7 +17,7 @@
 
 #include "firmware/config/dig_configuration.hpp"
 
-namespace excavator::tools {
+namespace excavator::config {
 
 class ConfigError : public std::runtime_error {
  public:
@@ -38,4 +38,4 @@ config::DigConfiguration load_dig_configuration(const std::optional<std::filesys
 /// The same, with the user's TOML given as text (`source_name` is used in messages).
 config::DigConfiguration load_dig_configuration_from_text(std::string_view user_toml, std::string_view source_name);
 
-}  // namespace excavator::tools
+}  // namespace excavator::config

@@ -1,8 +1,8 @@
-#include "tools/common/stroke_plan.hpp"
+#include "firmware/program/stroke_plan.hpp"
 
 #include <string>
 
-namespace excavator::tools {
+namespace excavator::program {
 
 std::unique_ptr<control::DesiredTrajectory> plan_stroke(const config::DigConfiguration& config,
                                                         config::Scenario scenario) {
@@ -20,4 +20,4 @@ std::unique_ptr<control::DesiredTrajectory> plan_stroke(const config::DigConfigu
   return plan;
 }
 
-}  // namespace excavator::tools
+}  // namespace excavator::program

@@ -1,4 +1,4 @@
-#include "tools/common/config_file.hpp"
+#include "firmware/config/config_file.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -12,7 +12,7 @@
 #include "firmware/control/digging_controller.hpp"
 #include "firmware/model/hydraulic_cylinders.hpp"
 
-namespace excavator::tools {
+namespace excavator::config {
 namespace {
 
 std::string describe(const toml::node& node) {
@@ -379,4 +379,4 @@ config::DigConfiguration load_dig_configuration(const std::optional<std::filesys
   return load_dig_configuration_from_text(text.str(), user_file->string());
 }
 
-}  // namespace excavator::tools
+}  // namespace excavator::config

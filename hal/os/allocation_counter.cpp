@@ -1,4 +1,4 @@
-#include "tools/common/allocation_counter.hpp"
+#include "hal/os/allocation_counter.hpp"
 
 #include <atomic>
 #include <cstdlib>
@@ -59,7 +59,7 @@ void operator delete[](void* p, std::align_val_t) noexcept { __libc_free(p); }
 void operator delete(void* p, std::size_t, std::align_val_t) noexcept { __libc_free(p); }
 void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { __libc_free(p); }
 
-namespace excavator::tools {
+namespace hal::os {
 std::uint64_t heap_allocations() { return g_allocations.load(std::memory_order_relaxed); }
 bool heap_allocations_counted() { return true; }
-}  // namespace excavator::tools
+}  // namespace hal::os

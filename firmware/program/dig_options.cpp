@@ -1,6 +1,6 @@
-#include "tools/common/dig_options.hpp"
+#include "firmware/program/dig_options.hpp"
 
-namespace excavator::tools {
+namespace excavator::program {
 
 config::Scenario scenario_option(const CommandLine& cli) {
   config::Scenario scenario = config::Scenario::homogeneous;
@@ -40,4 +40,4 @@ BusProgramOptions bus_program_options(const CommandLine& cli) {
   return o;
 }
 
-}  // namespace excavator::tools
+}  // namespace excavator::program

@@ -5,7 +5,7 @@
 /// it replaces the global operator new family and, on glibc, malloc/calloc/realloc.
 #include <cstdint>
 
-namespace excavator::tools {
+namespace hal::os {
 
 /// Allocations since the process started (operator new and the C allocation functions).
 std::uint64_t heap_allocations();
@@ -13,4 +13,4 @@ std::uint64_t heap_allocations();
 /// True when this program really counts (the object library is linked in).
 bool heap_allocations_counted();
 
-}  // namespace excavator::tools
+}  // namespace hal::os

@@ -1,9 +1,9 @@
-#include "tools/common/command_line.hpp"
+#include "firmware/program/command_line.hpp"
 
 #include <cmath>
 #include <cstdlib>
 
-namespace excavator::tools {
+namespace excavator::program {
 
 CommandLine::CommandLine(int argc, char** argv, const std::set<std::string>& with_value,
                          const std::set<std::string>& flags) {
@@ -68,4 +68,4 @@ std::optional<double> CommandLine::number(const std::string& name) const {
   return v;
 }
 
-}  // namespace excavator::tools
+}  // namespace excavator::program

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace excavator::tools {
+namespace excavator::program {
 
 class UsageError : public std::runtime_error {
  public:
@@ -34,4 +34,4 @@ class CommandLine {
   std::vector<std::string> positional_;
 };
 
-}  // namespace excavator::tools
+}  // namespace excavator::program

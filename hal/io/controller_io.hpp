@@ -1,16 +1,18 @@
 #pragma once
-/// What the firmware sees of the world: the controller's side of the HAL and a clock.
+/// The controller's port: what the firmware sees of the bus (the loop's clock is the other
+/// port, loop_clock.hpp).
 ///
-/// The firmware calls only these interfaces, never the OS. The HAL implements them over
-/// SocketCAN (hal/link/controller_link) or an in-process virtual bus (tests), and decodes
-/// and checks every frame (E2E CRC and alive counter, DBC ranges) before anything here sees
-/// a value. Implementations must not allocate or block in these calls unless stated.
+/// The firmware calls only these interfaces, never the OS. hal/link/controller_link implements
+/// them over a CAN bus (SocketCAN or the in-process virtual bus) and decodes and checks every
+/// frame (E2E CRC and alive counter, DBC ranges) before anything here sees a value; tests use
+/// scripted fakes. Implementations must not allocate or block in these calls unless stated.
 #include <cstdint>
 
-#include "firmware/app/controller_state.hpp"
-#include "firmware/control/dig_task.hpp"
+#include "hal/io/joint_space.hpp"
+#include "hal/io/node_state.hpp"
+#include "hal/io/sensor_reading.hpp"
 
-namespace excavator::app {
+namespace hal::io {
 
 /// The sensor side of one subinterval, as the HAL hands it over after draining the bus.
 struct SensorSnapshot {
@@ -19,7 +21,7 @@ struct SensorSnapshot {
   bool complete = false;
   /// The latest accepted values (valid once `ever_complete`); source_tick is the plant
   /// subinterval they were measured at, counted from the plant's alive counters.
-  control::SensorReading reading;
+  SensorReading reading;
   bool ever_complete = false;
   /// A frame with a good CRC carried a value outside its DBC range (the frame is rejected).
   bool value_out_of_range = false;
@@ -63,22 +65,10 @@ class ControllerIo {
   /// staged, for the one that showed the wanted set incomplete).
   virtual SensorSetStatus read_next_sensor_set(SensorSnapshot& out, std::int64_t deadline_ns,
                                                std::uint64_t subinterval) = 0;
-  virtual void send_command(const model::CylinderForces& command_N) = 0;
+  virtual void send_command(const CylinderForces& command_N) = 0;
   /// SYNC frames for ticks first..last, in order (one bus call where the backend can).
   virtual void send_syncs(std::uint32_t first_tick, std::uint32_t last_tick) = 0;
   virtual void send_status(const ControllerStatusReport& status) = 0;
 };
 
-/// A monotonic clock the loop is paced by (CLOCK_MONOTONIC on Linux; a fake in tests).
-class LoopClock {
- public:
-  virtual ~LoopClock() = default;
-  virtual std::int64_t now_ns() = 0;
-  /// Sleeps until the absolute time `t_ns` (returns at once when it has passed).
-  virtual void sleep_until(std::int64_t t_ns) = 0;
-  /// Lets other runnable processes go first (used between caught-up ticks, so that a plant
-  /// that was delayed by the same hiccup can deliver its frames).
-  virtual void yield() = 0;
-};
-
-}  // namespace excavator::app
+}  // namespace hal::io

@@ -6,9 +6,9 @@
 #include <string>
 
 #include "firmware/config/dig_configuration.hpp"
-#include "tools/common/command_line.hpp"
+#include "firmware/program/command_line.hpp"
 
-namespace excavator::tools {
+namespace excavator::program {
 
 /// --scenario homogeneous|bilayered|free (default homogeneous); UsageError otherwise.
 config::Scenario scenario_option(const CommandLine& cli);
@@ -28,4 +28,4 @@ BusProgramOptions bus_program_options(const CommandLine& cli);
 /// --mode realtime|lockstep (default realtime); UsageError otherwise.
 std::string mode_option(const CommandLine& cli);
 
-}  // namespace excavator::tools
+}  // namespace excavator::program
