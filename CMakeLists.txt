@@ -29,6 +29,9 @@ add_subdirectory(firmware)
 add_subdirectory(plant_sim)
 add_subdirectory(tools)
 
+# install(), the CMake package config and the Debian packages (tools/package).
+include(cmake/ExcavatorInstall.cmake)
+
 if(EXCAVATOR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -5,5 +5,7 @@ function(excavator_add_gtest name)
   add_executable(${name} ${ARG_SOURCES})
   excavator_target_defaults(${name})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+  # NO_PRETTY_VALUES: a parameterised test is named by its INSTANTIATE_TEST_SUITE_P name
+  # generator alone (…/homogeneous_full), without CMake appending "  # GetParam() = …".
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()

@@ -5,9 +5,11 @@
 # library runs in the simulation, behind the HAL on the bus, and on the ARM target
 # (tests/architecture checks that its object code calls nothing but libm).
 add_library(excavator_firmware STATIC
+  model/configuration_trig.cpp
   model/kinematics.cpp
   model/inverse_kinematics.cpp
   model/dynamics.cpp
+  model/positive_definite_solve.cpp
   model/hydraulic_cylinders.cpp
   model/soil_reaction.cpp
   model/force_sensor_frame.cpp
@@ -20,7 +22,8 @@ add_library(excavator_firmware STATIC
   app/dig_controller_app.cpp
   app/control_loop.cpp
 )
-target_include_directories(excavator_firmware PUBLIC ${PROJECT_SOURCE_DIR})
+# BUILD_INTERFACE: installed, the headers are found where cmake/ExcavatorInstall.cmake puts them.
+target_include_directories(excavator_firmware PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 # Eigen must never allocate behind the firmware's back; fixed-size types only, and no
 # vectorisation assumptions that differ between x86-64, armhf and aarch64.
 target_compile_definitions(excavator_firmware PUBLIC EIGEN_MPL2_ONLY)
@@ -56,6 +59,7 @@ add_library(excavator_program_support STATIC
   program/controller_log_file.cpp
   program/csv_file.cpp
   program/dig_options.cpp
+  program/json_reader.cpp
   program/json_writer.cpp
   program/loop_statistics_json.cpp
   program/program_main.cpp

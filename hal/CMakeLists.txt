@@ -11,7 +11,8 @@ add_subdirectory(can)
 # Header-only: the port interfaces and the types that cross them. The node states are the enums
 # generated from the DBC, hence the protocol library.
 add_library(excavator_hal_io INTERFACE)
-target_include_directories(excavator_hal_io INTERFACE ${PROJECT_SOURCE_DIR})
+# BUILD_INTERFACE: installed, the headers are found where cmake/ExcavatorInstall.cmake puts them.
+target_include_directories(excavator_hal_io INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(excavator_hal_io INTERFACE excavator_protocol Eigen3::Eigen)
 
 add_library(excavator_hal_link STATIC link/controller_link.cpp link/plant_link.cpp link/link_support.cpp

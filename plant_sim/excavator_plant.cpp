@@ -3,13 +3,14 @@
 #include <cmath>
 #include <numbers>
 
+#include "firmware/model/configuration_trig.hpp"
 #include "firmware/model/dynamics.hpp"
 #include "firmware/model/kinematics.hpp"
 
 namespace excavator::plant {
 
-ExcavatorPlant::ExcavatorPlant(const config::PlantConfig& config, const model::SoilProfile& soil,
-                               double subinterval_s, const JointVector& initial_theta_rad)
+ExcavatorPlant::ExcavatorPlant(const config::PlantConfig& config, const model::SoilProfile& soil, double subinterval_s,
+                               const JointVector& initial_theta_rad)
     : config_(config),
       soil_(soil),
       bucket_{config.model.bucket_width_m, config.model.bucket_volume_m3},
@@ -18,16 +19,20 @@ ExcavatorPlant::ExcavatorPlant(const config::PlantConfig& config, const model::S
       noise_rng_(config.noise_seed),
       noise_(0.0, 1.0) {
   state_.theta_rad = initial_theta_rad;
-  model::advance_cut(soil_, bucket_, cut_, tip_m());
+  update_pose();
+  model::advance_cut(soil_, bucket_, cut_, tip_m_);
   update_soil_reaction();
 }
 
-void ExcavatorPlant::set_command(const CylinderForces& command_N) { command_N_ = command_N; }
-
-PlaneVector ExcavatorPlant::tip_m() const { return model::tip_position_m(config_.model, state_.theta_rad); }
+void ExcavatorPlant::set_command(const CylinderForces& command_N) {
+  // Saturated once here rather than in every RK4 stage: the same clamp of the same values.
+  saturated_command_N_ = command_N;
+  model::saturate_cylinder_forces(limits_, saturated_command_N_);
+}
 
 CylinderForces ExcavatorPlant::force_acting(const MachineState& s) const {
-  CylinderForces f = config_.actuator == config::ActuatorKind::ideal ? command_N_ : s.actuator_force_N;
+  if (config_.actuator == config::ActuatorKind::ideal) return saturated_command_N_;
+  CylinderForces f = s.actuator_force_N;
   model::saturate_cylinder_forces(limits_, f);
   return f;
 }
@@ -38,28 +43,33 @@ JointVector ExcavatorPlant::applied_torque_Nm() const {
   return model::cylinder_state(config_.model.hydraulics, state_.theta_rad).moment_arm_m.cwiseProduct(applied_force_N());
 }
 
-ExcavatorPlant::Derivative ExcavatorPlant::derivative(const MachineState& s) const {
+ExcavatorPlant::Derivative ExcavatorPlant::derivative(const MachineState& s, const model::LinkAngleTrig& link,
+                                                      const model::ChainCoefficients& chain) const {
   const model::ExcavatorParameters& p = config_.model;
   const model::CylinderState cylinders = model::cylinder_state(p.hydraulics, s.theta_rad);
   JointVector torque = cylinders.moment_arm_m.cwiseProduct(force_acting(s));
-  torque.noalias() += model::tip_jacobian(p, s.theta_rad).transpose() * reaction_.force_on_tip_N;
+  torque.noalias() += model::tip_jacobian(p, link).transpose() * reaction_.force_on_tip_N;
+  const model::ConfigurationTrig trig{link, model::link_pair_trig(link, model::PairSines::computed)};
   Derivative d;
   d.theta_dot_rad_s = s.theta_dot_rad_s;
-  d.theta_ddot_rad_s2 = model::forward_dynamics_rad_s2(p, s.theta_rad, s.theta_dot_rad_s, torque, cut_.mass_kg);
+  d.theta_ddot_rad_s2 = model::forward_dynamics_rad_s2(p, chain, trig, s.theta_dot_rad_s, torque);
   if (config_.actuator == config::ActuatorKind::first_order) {
-    CylinderForces target = command_N_;
-    model::saturate_cylinder_forces(limits_, target);
-    d.force_rate_N_s = (target - s.actuator_force_N) / config_.actuator_time_constant_s;
+    d.force_rate_N_s = (saturated_command_N_ - s.actuator_force_N) / config_.actuator_time_constant_s;
   } else {
     d.force_rate_N_s.setZero();
   }
   return d;
 }
 
+void ExcavatorPlant::update_pose() {
+  pose_link_ = model::link_angle_trig(state_.theta_rad);
+  tip_m_ = model::tip_position_m(config_.model, pose_link_);
+  cutting_direction_ = model::bucket_cutting_direction(model::bucket_angle_rad(state_.theta_rad),
+                                                       config_.model.bucket_attack_offset_rad);
+}
+
 void ExcavatorPlant::update_soil_reaction() {
-  const PlaneVector direction = model::bucket_cutting_direction(model::bucket_angle_rad(state_.theta_rad),
-                                                                config_.model.bucket_attack_offset_rad);
-  reaction_ = model::soil_reaction(soil_, bucket_, config_.model.gravity_m_s2, cut_, tip_m(), direction);
+  reaction_ = model::soil_reaction(soil_, bucket_, config_.model.gravity_m_s2, cut_, tip_m_, cutting_direction_);
 }
 
 void ExcavatorPlant::step() {
@@ -77,12 +87,16 @@ void ExcavatorPlant::step() {
     out.actuator_force_N = s.actuator_force_N + dt * d.force_rate_N_s;
     return out;
   };
-  const Derivative k1 = derivative(state_);
-  const Derivative k2 = derivative(advanced(state_, k1, 0.5 * h));
-  const Derivative k3 = derivative(advanced(state_, k2, 0.5 * h));
-  const Derivative k4 = derivative(advanced(state_, k3, h));
+  // The soil in the bucket is held through the subinterval, and with it the chain's coefficients.
+  const model::ChainCoefficients chain = model::chain_coefficients(config_.model, cut_.mass_kg);
+  auto derivative_at = [&](const MachineState& s) { return derivative(s, model::link_angle_trig(s.theta_rad), chain); };
+  const Derivative k1 = derivative(state_, pose_link_, chain);  // the table of the pose the last step reached
+  const Derivative k2 = derivative_at(advanced(state_, k1, 0.5 * h));
+  const Derivative k3 = derivative_at(advanced(state_, k2, 0.5 * h));
+  const Derivative k4 = derivative_at(advanced(state_, k3, h));
   const double w = h / 6.0;
-  state_.theta_rad += w * (k1.theta_dot_rad_s + 2.0 * k2.theta_dot_rad_s + 2.0 * k3.theta_dot_rad_s + k4.theta_dot_rad_s);
+  state_.theta_rad +=
+      w * (k1.theta_dot_rad_s + 2.0 * k2.theta_dot_rad_s + 2.0 * k3.theta_dot_rad_s + k4.theta_dot_rad_s);
   state_.theta_dot_rad_s +=
       w * (k1.theta_ddot_rad_s2 + 2.0 * k2.theta_ddot_rad_s2 + 2.0 * k3.theta_ddot_rad_s2 + k4.theta_ddot_rad_s2);
   state_.actuator_force_N +=
@@ -104,7 +118,8 @@ void ExcavatorPlant::step() {
   }
   if (on_stop) ++end_stop_hits_;
 
-  model::advance_cut(soil_, bucket_, cut_, tip_m());
+  update_pose();
+  model::advance_cut(soil_, bucket_, cut_, tip_m_);
   update_soil_reaction();
 }
 
@@ -114,8 +129,7 @@ hal::io::SensorReading ExcavatorPlant::sensors() {
   for (int i = 0; i < model::kJoints; ++i) {
     s.theta_rad(i) = step_rad > 0.0 ? std::round(state_.theta_rad(i) / step_rad) * step_rad : state_.theta_rad(i);
   }
-  hal::io::SensorForce f = model::tip_force_to_sensor(reaction_.force_on_tip_N, model::bucket_angle_rad(state_.theta_rad),
-                                                    config_.model.bucket_attack_offset_rad);
+  hal::io::SensorForce f = model::tip_force_to_sensor(reaction_.force_on_tip_N, cutting_direction_);
   if (config_.force_sensor_noise_N > 0.0) {
     f.tangential_N += config_.force_sensor_noise_N * noise_(noise_rng_);
     f.normal_N += config_.force_sensor_noise_N * noise_(noise_rng_);

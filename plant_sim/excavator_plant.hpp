@@ -13,10 +13,18 @@
 ///
 /// Deterministic: the same configuration and commands give the same states bit for bit
 /// (the noise is a seeded std::mt19937). step() does not allocate.
+///
+/// Cost: each RK4 stage computes the sines and cosines of its configuration once and shares
+/// them between Jᵀ, D, C and G (configuration_trig.hpp); the pose a step ends at keeps its
+/// table, tip and cutting direction for the soil, the force sensor and the next step's first
+/// stage, and the command is saturated once when it is set. None of this changes a bit of the
+/// result (docs/PERFORMANCE.md).
 #include <cstdint>
 #include <random>
 
 #include "firmware/config/dig_configuration.hpp"
+#include "firmware/model/configuration_trig.hpp"
+#include "firmware/model/dynamics.hpp"
 #include "firmware/model/force_sensor_frame.hpp"
 #include "firmware/model/hydraulic_cylinders.hpp"
 #include "hal/io/sensor_reading.hpp"
@@ -44,7 +52,10 @@ class ExcavatorPlant {
 
   /// Closes the load-holding valves: the cylinders lock and every joint stops where it is.
   /// Used when commands stop arriving; `unlock()` reopens them.
-  void lock() { locked_ = true; state_.theta_dot_rad_s.setZero(); }
+  void lock() {
+    locked_ = true;
+    state_.theta_dot_rad_s.setZero();
+  }
   void unlock() { locked_ = false; }
   bool locked() const { return locked_; }
 
@@ -57,7 +68,7 @@ class ExcavatorPlant {
   const MachineState& state() const { return state_; }
   double time_s() const { return static_cast<double>(steps_) * subinterval_s_; }
   std::uint64_t steps() const { return steps_; }
-  PlaneVector tip_m() const;
+  PlaneVector tip_m() const { return tip_m_; }
   /// The soil reaction acting now (through the coming subinterval).
   const model::SoilReaction& soil_reaction() const { return reaction_; }
   const model::SoilCutState& cut() const { return cut_; }
@@ -76,8 +87,12 @@ class ExcavatorPlant {
     JointVector theta_ddot_rad_s2;
     CylinderForces force_rate_N_s;
   };
-  Derivative derivative(const MachineState& s) const;
+  /// At `s`, whose link angles' table is `link`, carrying the soil of `chain`.
+  Derivative derivative(const MachineState& s, const model::LinkAngleTrig& link,
+                        const model::ChainCoefficients& chain) const;
   CylinderForces force_acting(const MachineState& s) const;
+  /// After every change of state_.theta_rad: the pose's table, tip and cutting direction.
+  void update_pose();
   void update_soil_reaction();
 
   config::PlantConfig config_;
@@ -86,7 +101,10 @@ class ExcavatorPlant {
   model::CylinderForceLimits limits_;
   double subinterval_s_;
   MachineState state_;
-  CylinderForces command_N_ = CylinderForces::Zero();
+  CylinderForces saturated_command_N_ = CylinderForces::Zero();  ///< the held command, within the limits
+  model::LinkAngleTrig pose_link_;                               ///< of state_.theta_rad
+  PlaneVector tip_m_ = PlaneVector::Zero();                      ///< at state_.theta_rad
+  PlaneVector cutting_direction_ = PlaneVector(1.0, 0.0);        ///< of the bucket at state_.theta_rad
   model::SoilCutState cut_;
   model::SoilReaction reaction_;
   bool locked_ = false;

@@ -2,7 +2,6 @@
 // peer of excavator-controller in the HIL runs (hal/excavator.dbc).
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <vector>
@@ -10,6 +9,7 @@
 #include "firmware/config/config_file.hpp"
 #include "firmware/program/bus_setup.hpp"
 #include "firmware/program/dig_options.hpp"
+#include "firmware/program/json_writer.hpp"
 #include "firmware/program/loop_statistics_json.hpp"
 #include "firmware/program/program_main.hpp"
 #include "firmware/program/stroke_plan.hpp"
@@ -52,8 +52,8 @@ exit codes: 0 the controller finished its dig and the valves closed; 2 bad optio
 
 int main(int argc, char** argv) {
   using namespace excavator;
-  const program::ProgramInfo info{"excavator-plant", kUsage, {"can", "mode", "scenario", "config", "out", "fifo-priority"},
-                                  {"quiet"}};
+  const program::ProgramInfo info{
+      "excavator-plant", kUsage, {"can", "mode", "scenario", "config", "out", "fifo-priority"}, {"quiet"}};
   return program::run_program(info, argc, argv, [](const program::CommandLine& cli) {
     const program::BusProgramOptions options = program::bus_program_options(cli);
     const std::string& mode_name = options.mode;
@@ -77,11 +77,12 @@ int main(int argc, char** argv) {
         static_cast<std::int64_t>(std::llround(cfg.runtime.lockstep_command_timeout_s * 1e9));
     settings.status_period_subintervals = static_cast<int>(std::llround(cfg.runtime.status_period_s / subinterval_s));
     settings.exit_after_lock_ns = static_cast<std::int64_t>(std::llround(3.0 * cfg.runtime.status_period_s * 1e9));
-    const std::uint64_t stroke_steps =
-        (plan->samples() + static_cast<std::size_t>(cfg.timing.hold_before_dig_samples + cfg.timing.hold_after_dig_samples)) *
-        static_cast<std::size_t>(cfg.timing.subintervals_per_sample());
+    const std::uint64_t stroke_steps = (plan->samples() + static_cast<std::size_t>(cfg.timing.hold_before_dig_samples +
+                                                                                   cfg.timing.hold_after_dig_samples)) *
+                                       static_cast<std::size_t>(cfg.timing.subintervals_per_sample());
     // Real time also runs while the controller starts up: allow for its whole wait.
-    settings.max_steps = 2 * stroke_steps + static_cast<std::uint64_t>(std::llround(cfg.runtime.plant_wait_timeout_s / subinterval_s));
+    settings.max_steps =
+        2 * stroke_steps + static_cast<std::uint64_t>(std::llround(cfg.runtime.plant_wait_timeout_s / subinterval_s));
     // max_steps is a few thousand subintervals: it fits std::size_t on the 32-bit targets too.
     std::vector<plant::PlantStepRecord> log_storage(static_cast<std::size_t>(settings.max_steps + 2));
     plant::PlantLog log(log_storage);
@@ -109,22 +110,39 @@ int main(int argc, char** argv) {
       std::filesystem::create_directories(*out);
       plant::write_plant_log(std::filesystem::path(*out) / "plant_steps.csv", log.records());
       const hal::link::RejectionCounters& rj = link.rejections();
-      std::ofstream json(std::filesystem::path(*out) / "plant.json");
-      json << "{\n  \"mode\": \"" << mode_name << "\",\n  \"scenario\": \"" << scenario_name << "\",\n  \"exit\": \""
-           << plant::to_string(report.exit) << "\",\n  \"lock_reason\": \"" << hal::io::to_string(report.lock_reason)
-           << "\",\n  \"lock_step\": " << report.lock_step << ",\n  \"last_command_step\": " << report.last_command_step
-           << ",\n  \"subintervals_from_last_command_to_lock\": " << (report.lock_step - report.last_command_step)
-           << ",\n  \"on_schedule_subintervals_without_command_at_lock\": " << report.quiet_subintervals_at_lock
-           << ",\n  \"ms_from_last_command_to_lock\": "
-           << static_cast<double>(report.lock_ns - report.last_command_ns) / 1e6 << ",\n  \"steps\": " << machine.steps()
-           << ",\n  \"duplicate_syncs\": " << report.duplicate_syncs << ",\n  \"skipped_syncs\": " << report.skipped_syncs
-           << ",\n  \"end_stop_hits\": " << machine.end_stop_hits() << ",\n  \"log_dropped\": " << log.dropped()
-           << ",\n  \"rejected_frames\": {\"bad_crc\": " << rj.bad_crc << ", \"bad_counter\": " << rj.bad_counter
-           << ", \"wrong_length\": " << rj.wrong_length << ", \"out_of_range\": " << rj.out_of_range
-           << ", \"foreign_id\": " << rj.foreign_id << ", \"total\": " << rj.total() << "},\n  \"lost_frames\": " << rj.lost
-           << ",\n  \"frames_sent\": " << link.sends().sent << ",\n  \"frames_not_encodable\": " << link.sends().unencodable
-           << ",\n  \"loop\": " << program::loop_statistics_json(report.loop) << "\n}\n";
-      if (!json) throw std::runtime_error("cannot write plant.json in " + *out);
+      program::JsonWriter json;
+      json.begin_object();
+      json.key("mode").string(mode_name);
+      json.key("scenario").string(scenario_name);
+      json.key("exit").string(plant::to_string(report.exit));
+      json.key("lock_reason").string(hal::io::to_string(report.lock_reason));
+      json.key("lock_step").integer(report.lock_step);
+      json.key("last_command_step").integer(report.last_command_step);
+      json.key("subintervals_from_last_command_to_lock").integer(report.lock_step - report.last_command_step);
+      json.key("on_schedule_subintervals_without_command_at_lock").integer(report.quiet_subintervals_at_lock);
+      // Six significant digits, as this file has always carried it (an ostream's default).
+      const double ms_from_last_command_to_lock = static_cast<double>(report.lock_ns - report.last_command_ns) / 1e6;
+      json.key("ms_from_last_command_to_lock").number(ms_from_last_command_to_lock, 6);
+      json.key("steps").integer(machine.steps());
+      json.key("duplicate_syncs").integer(report.duplicate_syncs);
+      json.key("skipped_syncs").integer(report.skipped_syncs);
+      json.key("end_stop_hits").integer(machine.end_stop_hits());
+      json.key("log_dropped").integer(log.dropped());
+      json.key("rejected_frames").begin_object();
+      json.key("bad_crc").integer(rj.bad_crc);
+      json.key("bad_counter").integer(rj.bad_counter);
+      json.key("wrong_length").integer(rj.wrong_length);
+      json.key("out_of_range").integer(rj.out_of_range);
+      json.key("foreign_id").integer(rj.foreign_id);
+      json.key("total").integer(rj.total());
+      json.end_object();
+      json.key("lost_frames").integer(rj.lost);
+      json.key("frames_sent").integer(link.sends().sent);
+      json.key("frames_not_encodable").integer(link.sends().unencodable);
+      json.key("loop");
+      program::write_loop_statistics(json, report.loop);
+      json.end_object();
+      program::write_json_file(std::filesystem::path(*out) / "plant.json", json);
     }
     switch (report.exit) {
       case plant::PlantExit::dig_complete: return 0;

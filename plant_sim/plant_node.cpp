@@ -59,7 +59,8 @@ void PlantNode::publish(std::int64_t now_ns, bool log_it) {
 
 void PlantNode::maybe_send_status(bool force) {
   const std::uint64_t step = plant_.steps();
-  if (force || status_due_ || step - last_status_step_ >= static_cast<std::uint64_t>(settings_.status_period_subintervals)) {
+  if (force || status_due_ ||
+      step - last_status_step_ >= static_cast<std::uint64_t>(settings_.status_period_subintervals)) {
     const PlantInputs& in = report_.last_inputs;
     io_.send_status({state_, report_.lock_reason == hal::io::FaultCode::none ? in.last_rejection : report_.lock_reason,
                      in.rejected_frames, in.lost_frames, report_.loop.subinterval_overruns});

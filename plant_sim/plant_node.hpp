@@ -18,8 +18,8 @@
 #include <csignal>
 #include <cstdint>
 
-#include "hal/io/loop_clock.hpp"
 #include "firmware/app/loop_statistics.hpp"
+#include "hal/io/loop_clock.hpp"
 #include "hal/io/plant_io.hpp"
 #include "hal/io/plant_ticker.hpp"
 #include "plant_sim/plant_log.hpp"
@@ -44,10 +44,10 @@ struct PlantNodeSettings {
 };
 
 enum class PlantExit {
-  dig_complete,   ///< locked after the controller's last status said done
-  command_loss,   ///< locked because commands stopped (or the controller reported safe_hold)
+  dig_complete,  ///< locked after the controller's last status said done
+  command_loss,  ///< locked because commands stopped (or the controller reported safe_hold)
   max_steps,
-  stopped,        ///< asked to stop (signal)
+  stopped,  ///< asked to stop (signal)
 };
 
 const char* to_string(PlantExit exit);
@@ -55,13 +55,13 @@ const char* to_string(PlantExit exit);
 struct PlantRunReport {
   PlantExit exit = PlantExit::stopped;
   hal::io::FaultCode lock_reason = hal::io::FaultCode::none;
-  std::uint64_t lock_step = 0;                 ///< subinterval at which the valves closed
-  int quiet_subintervals_at_lock = 0;          ///< on-schedule subintervals without a command then
-  std::uint64_t last_command_step = 0;         ///< subinterval of the last accepted command
-  std::int64_t last_command_ns = 0;            ///< and its time on the loop clock
-  std::int64_t lock_ns = 0;                    ///< time of the lock on the loop clock
+  std::uint64_t lock_step = 0;          ///< subinterval at which the valves closed
+  int quiet_subintervals_at_lock = 0;   ///< on-schedule subintervals without a command then
+  std::uint64_t last_command_step = 0;  ///< subinterval of the last accepted command
+  std::int64_t last_command_ns = 0;     ///< and its time on the loop clock
+  std::int64_t lock_ns = 0;             ///< time of the lock on the loop clock
   std::uint64_t duplicate_syncs = 0;
-  std::uint64_t skipped_syncs = 0;             ///< SYNC ticks that jumped ahead (steps caught up)
+  std::uint64_t skipped_syncs = 0;  ///< SYNC ticks that jumped ahead (steps caught up)
   app::LoopStatistics loop;
   PlantInputs last_inputs;
 };

@@ -1,15 +1,30 @@
-find_package(GTest REQUIRED)
+include(${PROJECT_SOURCE_DIR}/cmake/ExcavatorGoogleTest.cmake)
 include(GoogleTest)
 
 add_subdirectory(model)
 add_subdirectory(control)
 add_subdirectory(scenarios)
-add_subdirectory(tools)
 add_subdirectory(hal_protocol)
 add_subdirectory(hal_can)
-add_subdirectory(sandbox)
-add_subdirectory(hil)
-add_subdirectory(cross)
-if(EXCAVATOR_BUILD_BENCHMARKS)
-  add_subdirectory(benchmarks)
+add_subdirectory(program)
+add_subdirectory(support)
+add_subdirectory(app)
+add_subdirectory(hal_link)
+add_subdirectory(plant)
+# Host only. A cross build (CMakePresets.json: aarch64, armhf) runs the suites above under
+# qemu-user through CMAKE_CROSSCOMPILING_EMULATOR; these cannot run that way: the tool tests
+# start the built programs from Python (no emulator in between), the sandbox and HIL tests boot
+# user-mode Linux, a host program, around them, the cross tests cross-build this tree from
+# the host, the install tests build a downstream project with the host's compiler, and the
+# benchmarks need the target's Google Benchmark and would time the emulator.
+if(NOT CMAKE_CROSSCOMPILING)
+  add_subdirectory(tools)
+  add_subdirectory(sandbox)
+  add_subdirectory(hil)
+  add_subdirectory(cross)
+  add_subdirectory(install)
+  add_subdirectory(architecture)
+  if(EXCAVATOR_BUILD_BENCHMARKS)
+    add_subdirectory(benchmarks)
+  endif()
 endif()

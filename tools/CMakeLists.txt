@@ -2,9 +2,18 @@
 # Start-up code throughout: may allocate and throw.
 
 # A dig's results, shared by the in-process simulation and the report of a run on the bus:
-# trajectory.csv rows, summary.json, the table against the paper.
-add_library(excavator_tool_support STATIC common/dig_record.cpp common/dig_report.cpp)
-target_link_libraries(excavator_tool_support PUBLIC excavator_firmware excavator_program_support)
+# trajectory.csv rows, summary.json, the table against the paper. The paper's numbers are
+# common/paper_reference.toml, embedded like config/default.toml (re-embedded on change).
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/paper_reference.toml)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/common/paper_reference.toml EXCAVATOR_PAPER_REFERENCE_TOML)
+configure_file(common/paper_reference_toml.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/paper_reference_toml.cpp @ONLY)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TOMLPLUSPLUS REQUIRED IMPORTED_TARGET tomlplusplus)
+
+add_library(excavator_tool_support STATIC common/dig_record.cpp common/dig_report.cpp common/paper_reference.cpp
+            ${CMAKE_CURRENT_BINARY_DIR}/paper_reference_toml.cpp)
+target_link_libraries(excavator_tool_support PUBLIC excavator_firmware excavator_plant excavator_program_support
+                      PRIVATE PkgConfig::TOMLPLUSPLUS)
 excavator_target_defaults(excavator_tool_support)
 
 add_library(excavator_simulation STATIC excavator_sim/simulation.cpp)
@@ -28,3 +37,20 @@ excavator_target_defaults(excavator-hil-report)
 add_executable(excavator-bus-recorder bus_recorder/main.cpp)
 target_link_libraries(excavator-bus-recorder PRIVATE excavator_program_support excavator_hal_os)
 excavator_target_defaults(excavator-bus-recorder)
+
+# excavator-trace: reads candump logs with the DBC (decode, frames, stats, log); the one
+# program scripts and tests use instead of parsing logs themselves.
+add_executable(excavator-trace
+  excavator_trace/main.cpp
+  excavator_trace/decode_command.cpp
+  excavator_trace/frame_analysis.cpp
+  excavator_trace/frames_command.cpp
+  excavator_trace/id_selection.cpp
+  excavator_trace/message_catalogue.cpp
+  excavator_trace/stats_command.cpp
+  excavator_trace/trace_reader.cpp
+  excavator_trace/trace_statistics.cpp
+  excavator_trace/trace_text.cpp
+  excavator_trace/wire_bits.cpp)
+target_link_libraries(excavator-trace PRIVATE excavator_program_support excavator_protocol excavator_can)
+excavator_target_defaults(excavator-trace)

@@ -64,8 +64,8 @@ std::uint64_t run_lockstep(const LoopSettings& s, LoopClock& clock, ControllerIo
   bool asked_initial = false;
   for (; tick < s.max_ticks && !app.finished(); ++tick) {
     const ControllerState state = app.state();
-    const bool active = state == ControllerState::hold || state == ControllerState::dig ||
-                        state == ControllerState::done;
+    const bool active =
+        state == ControllerState::hold || state == ControllerState::dig || state == ControllerState::done;
     const bool waiting = state == ControllerState::wait_for_plant;
     if (waiting) {
       // SYNC(0) asks for the initial state, again after each reply timeout until the plant
@@ -88,7 +88,8 @@ std::uint64_t run_lockstep(const LoopSettings& s, LoopClock& clock, ControllerIo
     bool plant_moved_on = false;
     if (active || waiting) {
       // The whole burst has one deadline, counted from when it was asked for.
-      const SensorSetStatus set = io.read_next_sensor_set(sensors, requested_ns + s.lockstep_reply_timeout_ns, plant_tick);
+      const SensorSetStatus set =
+          io.read_next_sensor_set(sensors, requested_ns + s.lockstep_reply_timeout_ns, plant_tick);
       answered = set == SensorSetStatus::complete;
       // A skipped set (one of its frames rejected) still means the plant produced that
       // subinterval: the next tick reads the next one, so both sides stay in step.
@@ -113,8 +114,8 @@ std::uint64_t run_lockstep(const LoopSettings& s, LoopClock& clock, ControllerIo
     }
     ++stats.ticks;
     const ControllerState after = app.state();
-    const bool now_active = after == ControllerState::hold || after == ControllerState::dig ||
-                            after == ControllerState::done;
+    const bool now_active =
+        after == ControllerState::hold || after == ControllerState::dig || after == ControllerState::done;
     if (now_active && plant_moved_on) ++plant_tick;
     if (after == ControllerState::safe_hold) {
       now_ns = clock.now_ns();
@@ -126,8 +127,8 @@ std::uint64_t run_lockstep(const LoopSettings& s, LoopClock& clock, ControllerIo
 
 }  // namespace
 
-std::uint64_t run_control_loop(const LoopSettings& settings, LoopClock& clock, ControllerIo& io,
-                               DigControllerApp& app, LoopStatistics& stats) {
+std::uint64_t run_control_loop(const LoopSettings& settings, LoopClock& clock, ControllerIo& io, DigControllerApp& app,
+                               LoopStatistics& stats) {
   return settings.mode == LoopMode::realtime ? run_realtime(settings, clock, io, app, stats)
                                              : run_lockstep(settings, clock, io, app, stats);
 }

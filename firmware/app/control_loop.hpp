@@ -12,10 +12,10 @@
 /// No allocation and no OS call of its own: everything goes through LoopClock and ControllerIo.
 #include <cstdint>
 
-#include "hal/io/controller_io.hpp"
-#include "hal/io/loop_clock.hpp"
 #include "firmware/app/dig_controller_app.hpp"
 #include "firmware/app/loop_statistics.hpp"
+#include "hal/io/controller_io.hpp"
+#include "hal/io/loop_clock.hpp"
 
 namespace excavator::app {
 
@@ -34,7 +34,7 @@ struct LoopSettings {
 };
 
 /// Runs until app.finished() or max_ticks; returns the number of ticks run.
-std::uint64_t run_control_loop(const LoopSettings& settings, LoopClock& clock, ControllerIo& io,
-                               DigControllerApp& app, LoopStatistics& stats);
+[[nodiscard]] std::uint64_t run_control_loop(const LoopSettings& settings, LoopClock& clock, ControllerIo& io,
+                                             DigControllerApp& app, LoopStatistics& stats);
 
 }  // namespace excavator::app

@@ -7,17 +7,17 @@
 #include <cstdint>
 #include <span>
 
-#include "hal/io/node_state.hpp"
 #include "firmware/control/digging_controller.hpp"
+#include "hal/io/node_state.hpp"
 
 namespace excavator::app {
 
 struct ControllerSampleRecord {
-  std::int64_t task_sample = 0;    ///< sample index from the start of the hold
-  std::int64_t plan_sample = 0;    ///< plan sample k (−1 during the hold)
-  std::uint64_t tick = 0;          ///< controller tick of the sample (from the start of the hold)
-  std::int64_t source_tick = 0;    ///< plant subinterval of the reading used
-  std::int64_t time_ns = 0;        ///< loop clock when the command was sent
+  std::int64_t task_sample = 0;  ///< sample index from the start of the hold
+  std::int64_t plan_sample = 0;  ///< plan sample k (−1 during the hold)
+  std::uint64_t tick = 0;        ///< controller tick of the sample (from the start of the hold)
+  std::int64_t source_tick = 0;  ///< plant subinterval of the reading used
+  std::int64_t time_ns = 0;      ///< loop clock when the command was sent
   hal::io::ControllerState state = hal::io::ControllerState::hold;
   control::JointMeasurement measured;
   control::ControlOutput output;
@@ -33,8 +33,8 @@ class ControllerLog {
       ++dropped_;
     }
   }
-  std::span<const ControllerSampleRecord> records() const { return storage_.first(size_); }
-  std::uint64_t dropped() const { return dropped_; }
+  [[nodiscard]] std::span<const ControllerSampleRecord> records() const { return storage_.first(size_); }
+  [[nodiscard]] std::uint64_t dropped() const { return dropped_; }
 
  private:
   std::span<ControllerSampleRecord> storage_;

@@ -30,7 +30,7 @@ DigControllerApp::DigControllerApp(control::DigTask& task, ControllerLog& log, c
       per_sample_(timing.subintervals_per_sample()),
       sensor_timeout_ticks_(runtime.sensor_timeout_subintervals),
       hold_after_samples_(timing.hold_after_dig_samples),
-      plant_wait_ticks_(whole_ticks(runtime.plant_wait_timeout_s, timing.subinterval_s)),
+      plant_wait_ns_(static_cast<std::int64_t>(std::llround(runtime.plant_wait_timeout_s * 1e9))),
       status_period_ticks_(whole_ticks(runtime.status_period_s, timing.subinterval_s)),
       plausible_(joint_limits) {
   plausible_.lower_rad.array() -= kPlausibilityMargin_rad;
@@ -63,15 +63,15 @@ TickActions DigControllerApp::on_tick(std::uint64_t tick, const SensorSnapshot& 
   TickActions actions;
   if (!started_clock_) {
     started_clock_ = true;
-    start_tick_ = tick;
+    start_ns_ = now_ns;
   }
   rejected_ = sensors.rejected_frames;
   lost_ = sensors.lost_frames;
   if (sensors.last_rejection != FaultCode::none) last_rejection_ = sensors.last_rejection;
   if (sensors.complete) last_complete_tick_ = tick;
 
-  const bool active = state_ == ControllerState::hold || state_ == ControllerState::dig ||
-                      state_ == ControllerState::done;
+  const bool active =
+      state_ == ControllerState::hold || state_ == ControllerState::dig || state_ == ControllerState::done;
   if (state_ == ControllerState::wait_for_plant) {
     if (sensors.bus_off) {
       latch(FaultCode::bus_off, tick);
@@ -79,7 +79,7 @@ TickActions DigControllerApp::on_tick(std::uint64_t tick, const SensorSnapshot& 
       origin_tick_ = tick;
       missing_ticks_ = 0;
       enter(ControllerState::hold);
-    } else if (tick - start_tick_ >= plant_wait_ticks_) {
+    } else if (now_ns - start_ns_ >= plant_wait_ns_) {
       latch(FaultCode::heartbeat_timeout, tick);
     }
   } else if (active) {

@@ -14,15 +14,17 @@
 ///   every one of them: safe_hold (latched), no more commands (the plant's valves lock).
 /// - frames rejected for a bad CRC or counter are counted and reported, not latched: their data
 ///   is treated as missing, so a persistent corruption ends in sensor_timeout.
-/// - the plant not appearing within `plant_wait_timeout_s` → heartbeat_timeout.
+/// - the plant not appearing within `plant_wait_timeout_s` → heartbeat_timeout. Measured on
+///   the loop clock (on_tick's `now_ns`), not in ticks: a lockstep tick waiting for an absent
+///   plant lasts a whole reply timeout.
 ///
 /// on_tick(): O(1), no allocation, no OS call.
 #include <cstdint>
 
-#include "hal/io/controller_io.hpp"
 #include "firmware/app/controller_log.hpp"
-#include "firmware/control/dig_task.hpp"
 #include "firmware/config/dig_configuration.hpp"
+#include "firmware/control/dig_task.hpp"
+#include "hal/io/controller_io.hpp"
 
 namespace excavator::app {
 
@@ -52,30 +54,30 @@ class DigControllerApp {
   void start();
 
   /// Runs tick `tick` (consecutive, counted from start()) with this tick's snapshot. `now_ns`
-  /// is only recorded in the log. `catching_up`: the loop runs this tick late, right after
-  /// the previous one (see the watchdog rule above).
-  TickActions on_tick(std::uint64_t tick, const SensorSnapshot& sensors, std::int64_t now_ns,
-                      bool catching_up = false);
+  /// (the loop clock) is recorded in the log and times the wait for the plant. `catching_up`:
+  /// the loop runs this tick late, right after the previous one (see the watchdog rule above).
+  [[nodiscard]] TickActions on_tick(std::uint64_t tick, const SensorSnapshot& sensors, std::int64_t now_ns,
+                                    bool catching_up = false);
 
   /// Called by the loop once the command of a sample tick is on the bus.
   void on_command_sent(std::int64_t now_ns);
 
-  ControllerState state() const { return state_; }
-  FaultCode fault() const { return fault_; }
+  [[nodiscard]] ControllerState state() const { return state_; }
+  [[nodiscard]] FaultCode fault() const { return fault_; }
   /// The reported fault: the latched one, else the latest frame rejection reason.
-  FaultCode reported_fault() const { return fault_ != FaultCode::none ? fault_ : last_rejection_; }
+  [[nodiscard]] FaultCode reported_fault() const { return fault_ != FaultCode::none ? fault_ : last_rejection_; }
   /// True when the loop should end: the end pose has been held, or safe hold has been
   /// reported for long enough to be seen on the bus.
-  bool finished() const { return finished_; }
+  [[nodiscard]] bool finished() const { return finished_; }
   /// Tick at which the fault was latched (valid when fault() != none).
-  std::uint64_t fault_tick() const { return fault_tick_; }
+  [[nodiscard]] std::uint64_t fault_tick() const { return fault_tick_; }
   /// Catch-up ticks among those between the last complete sensor set and the fault.
-  std::uint64_t fault_catch_up_ticks() const { return fault_catch_up_ticks_; }
+  [[nodiscard]] std::uint64_t fault_catch_up_ticks() const { return fault_catch_up_ticks_; }
   /// The last tick with a complete sensor set (valid once one arrived).
-  std::uint64_t last_complete_tick() const { return last_complete_tick_; }
+  [[nodiscard]] std::uint64_t last_complete_tick() const { return last_complete_tick_; }
   /// Tick at which the hold (task tick 0) began.
-  std::uint64_t hold_start_tick() const { return origin_tick_; }
-  ControllerStatusReport status(std::uint64_t cycle_overruns) const;
+  [[nodiscard]] std::uint64_t hold_start_tick() const { return origin_tick_; }
+  [[nodiscard]] ControllerStatusReport status(std::uint64_t cycle_overruns) const;
 
  private:
   void latch(FaultCode fault, std::uint64_t tick);
@@ -86,13 +88,13 @@ class DigControllerApp {
   int per_sample_;
   int sensor_timeout_ticks_;
   int hold_after_samples_;
-  std::uint64_t plant_wait_ticks_;
+  std::int64_t plant_wait_ns_;
   std::uint64_t status_period_ticks_;
   model::JointLimits plausible_;
   ControllerState state_ = ControllerState::boot;
   FaultCode fault_ = FaultCode::none;
   FaultCode last_rejection_ = FaultCode::none;
-  std::uint64_t start_tick_ = 0;
+  std::int64_t start_ns_ = 0;  // the loop clock at the first tick
   bool started_clock_ = false;
   std::uint64_t origin_tick_ = 0;
   std::uint64_t fault_tick_ = 0;

@@ -15,9 +15,9 @@ class LatencyHistogram {
   void record(double duration_us);
   /// The smallest bucket upper edge below which `fraction` (0..1] of the records lie, in µs;
   /// 0 when empty. In the overflow bucket the exact maximum is returned.
-  double percentile(double fraction) const;
-  double max_us() const { return max_us_; }
-  std::uint64_t count() const { return count_; }
+  [[nodiscard]] double percentile(double fraction) const;
+  [[nodiscard]] double max_us() const { return max_us_; }
+  [[nodiscard]] std::uint64_t count() const { return count_; }
 
  private:
   static constexpr int kFineBuckets = 1000;   // [0, 1000) µs by 1 µs

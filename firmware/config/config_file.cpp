@@ -5,9 +5,8 @@
 #include <functional>
 #include <set>
 #include <sstream>
-#include <vector>
-
 #include <toml++/toml.h>
+#include <vector>
 
 #include "firmware/control/digging_controller.hpp"
 #include "firmware/model/hydraulic_cylinders.hpp"
@@ -74,8 +73,8 @@ class Binder {
     if (!n.is_integer()) fail(current_key_, "must be an integer (got " + describe(n) + ")");
     const std::int64_t v = *n.value<std::int64_t>();
     if (v < min || v > max) {
-      fail(current_key_, "must lie in [" + std::to_string(min) + ", " + std::to_string(max) + "] (got " +
-                             std::to_string(v) + ")");
+      fail(current_key_,
+           "must lie in [" + std::to_string(min) + ", " + std::to_string(max) + "] (got " + std::to_string(v) + ")");
     }
     return v;
   }
@@ -121,7 +120,7 @@ class Binder {
   // Every key of the user's file that no binding asked for: a typo or a key of another version.
   void reject_unknown_keys() const { walk(user_, ""); }
 
-  const std::string& current_key() const { return current_key_; }
+  [[nodiscard]] const std::string& current_key() const { return current_key_; }
 
  private:
   void check_range(double v, double min, double max, bool min_open) const {
@@ -287,8 +286,8 @@ toml::table parse_table(std::string_view text, std::string_view source) {
     return toml::parse(text, source);
   } catch (const toml::parse_error& e) {
     std::ostringstream s;
-    s << source << ":" << e.source().begin.line << ":" << e.source().begin.column << ": not valid TOML: "
-      << e.description();
+    s << source << ":" << e.source().begin.line << ":" << e.source().begin.column
+      << ": not valid TOML: " << e.description();
     throw ConfigError("", s.str());
   }
 }
@@ -319,7 +318,8 @@ config::DigConfiguration load_dig_configuration_from_text(std::string_view user_
   c.timing.hold_after_dig_samples = whole_samples("timing.hold_after_dig_s");
 
   c.runtime.sensor_timeout_subintervals = static_cast<int>(b.integer({"runtime.sensor_timeout_subintervals"}, 1, 1000));
-  c.runtime.command_timeout_subintervals = static_cast<int>(b.integer({"runtime.command_timeout_subintervals"}, 1, 1000));
+  c.runtime.command_timeout_subintervals =
+      static_cast<int>(b.integer({"runtime.command_timeout_subintervals"}, 1, 1000));
   c.runtime.lockstep_reply_timeout_s = b.number({"runtime.lockstep_reply_timeout_s"}, 0.0, 10.0, true);
   c.runtime.lockstep_command_timeout_s = b.number({"runtime.lockstep_command_timeout_s"}, 0.0, 60.0, true);
   c.runtime.status_period_s = b.number({"runtime.status_period_s"}, 0.0, 10.0, true);

@@ -21,21 +21,21 @@ namespace excavator::config {
 
 class ConfigError : public std::runtime_error {
  public:
-  ConfigError(std::string key, const std::string& message)
-      : std::runtime_error(message), key_(std::move(key)) {}
-  const std::string& key() const { return key_; }
+  ConfigError(std::string key, const std::string& message) : std::runtime_error(message), key_(std::move(key)) {}
+  [[nodiscard]] const std::string& key() const { return key_; }
 
  private:
   std::string key_;
 };
 
 /// The text of config/default.toml as built into the program.
-std::string_view default_configuration_toml();
+[[nodiscard]] std::string_view default_configuration_toml();
 
 /// The defaults overlaid with `user_file` (when given). Throws ConfigError.
-config::DigConfiguration load_dig_configuration(const std::optional<std::filesystem::path>& user_file);
+[[nodiscard]] config::DigConfiguration load_dig_configuration(const std::optional<std::filesystem::path>& user_file);
 
 /// The same, with the user's TOML given as text (`source_name` is used in messages).
-config::DigConfiguration load_dig_configuration_from_text(std::string_view user_toml, std::string_view source_name);
+[[nodiscard]] config::DigConfiguration load_dig_configuration_from_text(std::string_view user_toml,
+                                                                        std::string_view source_name);
 
 }  // namespace excavator::config

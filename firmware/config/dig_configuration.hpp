@@ -20,7 +20,7 @@ struct TimingConfig {
   /// Whole samples the end pose is held after the plan, before the controller reports done.
   int hold_after_dig_samples = 0;
   /// The sample period in whole subintervals (validated to be an integer ≥ 1).
-  int subintervals_per_sample() const;
+  [[nodiscard]] int subintervals_per_sample() const;
 };
 
 /// How the controller and the plant processes guard each other on the bus (docs/RUNTIME.md).
@@ -83,16 +83,16 @@ struct DigConfiguration {
 /// The experiments of the paper.
 enum class Scenario { homogeneous, bilayered, free };
 
-const char* to_string(Scenario scenario);
+[[nodiscard]] const char* to_string(Scenario scenario);
 /// Parses "homogeneous", "bilayered" or "free"; false for anything else.
-bool parse_scenario(const char* text, Scenario& out);
+[[nodiscard]] bool parse_scenario(const char* text, Scenario& out);
 
 /// The soil the plant digs in for a scenario.
-model::SoilProfile plant_soil(const SoilConfig& soil, Scenario scenario);
+[[nodiscard]] model::SoilProfile plant_soil(const SoilConfig& soil, Scenario scenario);
 /// The soil the controller expects along its plan (the bilayer's lower layer is a surprise).
-model::SoilProfile expected_soil(const DigConfiguration& config, Scenario scenario);
+[[nodiscard]] model::SoilProfile expected_soil(const DigConfiguration& config, Scenario scenario);
 
 /// The controller's gains from the transient specification and Kf; false if the spec is invalid.
-bool controller_settings(const ControllerConfig& config, control::ControllerSettings& out);
+[[nodiscard]] bool controller_settings(const ControllerConfig& config, control::ControllerSettings& out);
 
 }  // namespace excavator::config

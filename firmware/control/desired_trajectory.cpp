@@ -27,7 +27,7 @@ double minimum_jerk_progress(double t_s, double duration_s) {
 PathPoint digging_path_point(const DiggingPathSpec& spec, double u) {
   const int p = spec.depth_profile_exponent;
   const double w = 2.0 * u - 1.0;
-  const double w_pow = std::pow(w, p);            // p even: ≥ 0
+  const double w_pow = std::pow(w, p);                     // p even: ≥ 0
   const double w_pow_rate = p * std::pow(w, p - 1) * 2.0;  // d(w^p)/du
   const PlaneVector chord = spec.end_m - spec.start_m;
   PathPoint point;
@@ -40,8 +40,8 @@ namespace {
 
 bool spec_is_valid(const DiggingPathSpec& spec, double period_s) {
   return std::isfinite(spec.start_m.x()) && std::isfinite(spec.start_m.y()) && std::isfinite(spec.end_m.x()) &&
-         std::isfinite(spec.end_m.y()) && std::isfinite(spec.depth_m) && spec.depth_m >= 0.0 &&
-         spec.duration_s > 0.0 && std::isfinite(spec.duration_s) && period_s > 0.0 && std::isfinite(period_s) &&
+         std::isfinite(spec.end_m.y()) && std::isfinite(spec.depth_m) && spec.depth_m >= 0.0 && spec.duration_s > 0.0 &&
+         std::isfinite(spec.duration_s) && period_s > 0.0 && std::isfinite(period_s) &&
          spec.depth_profile_exponent >= 2 && spec.depth_profile_exponent % 2 == 0 &&
          (spec.end_m - spec.start_m).norm() > 0.0;
 }
@@ -97,8 +97,7 @@ struct TrajectoryBuilder {
       out.table_[k].theta_dot_rad_s = (out.table_[k + 1].theta_rad - out.table_[k].theta_rad) / period_s;
     }
     for (std::size_t k = 0; k + 2 < poses; ++k) {
-      out.table_[k].theta_ddot_rad_s2 =
-          (out.table_[k + 1].theta_dot_rad_s - out.table_[k].theta_dot_rad_s) / period_s;
+      out.table_[k].theta_ddot_rad_s2 = (out.table_[k + 1].theta_dot_rad_s - out.table_[k].theta_dot_rad_s) / period_s;
     }
     // The expected soil reaction along the plan, the bucket cutting along the path tangent.
     const model::BucketCapacity bucket{nominal.bucket_width_m, nominal.bucket_volume_m3};

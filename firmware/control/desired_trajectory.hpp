@@ -59,15 +59,15 @@ enum class TrajectoryStatus {
   joint_limit_violated,  ///< the pose at `failed_sample` leaves the joint limits
 };
 
-const char* to_string(TrajectoryStatus status);
+[[nodiscard]] const char* to_string(TrajectoryStatus status);
 
 /// N controlled samples k = 0..N−1 (N = duration / period) plus the final rest pose at k = N.
 class DesiredTrajectory {
  public:
-  std::size_t samples() const { return count_ == 0 ? 0 : count_ - 1; }  ///< N
-  double sample_period_s() const { return period_s_; }
+  [[nodiscard]] std::size_t samples() const { return count_ == 0 ? 0 : count_ - 1; }  ///< N
+  [[nodiscard]] double sample_period_s() const { return period_s_; }
   /// Sample k; indices past N return the final rest pose (the plan holds its end point).
-  const TrajectorySample& at(std::size_t k) const { return table_[k < count_ ? k : count_ - 1]; }
+  [[nodiscard]] const TrajectorySample& at(std::size_t k) const { return table_[k < count_ ? k : count_ - 1]; }
 
  private:
   friend struct TrajectoryBuilder;
@@ -84,18 +84,19 @@ struct TrajectoryBuild {
 
 /// Fills `out` with the plan for `spec` on the nominal excavator, sampled every `period_s`,
 /// with the expected soil reaction of `expected_soil`. O(N); no heap.
-TrajectoryBuild build_desired_trajectory(const model::ExcavatorParameters& nominal, const DiggingPathSpec& spec,
-                                         const model::SoilProfile& expected_soil, double period_s,
-                                         DesiredTrajectory& out);
+[[nodiscard]] TrajectoryBuild build_desired_trajectory(const model::ExcavatorParameters& nominal,
+                                                       const DiggingPathSpec& spec,
+                                                       const model::SoilProfile& expected_soil, double period_s,
+                                                       DesiredTrajectory& out);
 
 /// The path point and its (unnormalised) tangent at path parameter u ∈ [0, 1].
 struct PathPoint {
   PlaneVector position_m = PlaneVector::Zero();
   PlaneVector tangent_m = PlaneVector::Zero();  ///< ∂position/∂u
 };
-PathPoint digging_path_point(const DiggingPathSpec& spec, double u);
+[[nodiscard]] PathPoint digging_path_point(const DiggingPathSpec& spec, double u);
 
 /// Minimum-jerk progress u(t) ∈ [0, 1] (clamped outside [0, duration]).
-double minimum_jerk_progress(double t_s, double duration_s);
+[[nodiscard]] double minimum_jerk_progress(double t_s, double duration_s);
 
 }  // namespace excavator::control

@@ -32,19 +32,19 @@ class DigTask {
   /// Feeds the reading of subinterval `tick` (0, 1, 2, …, consecutive). On a sample tick
   /// (tick % subintervals_per_sample == 0) runs the control law, fills `out` and returns true.
   /// After the last plan sample the task keeps holding the plan's end pose.
-  bool on_subinterval(std::uint64_t tick, const SensorReading& reading, ControlOutput& out);
+  [[nodiscard]] bool on_subinterval(std::uint64_t tick, const SensorReading& reading, ControlOutput& out);
 
   /// Index of the task sample that the last command belongs to (−1 before the first).
-  std::int64_t last_sample() const { return last_sample_; }
+  [[nodiscard]] std::int64_t last_sample() const { return last_sample_; }
   /// The plan sample the last command tracked: −1 before the first and during the hold.
-  std::int64_t last_plan_sample() const { return last_sample_ - hold_samples_; }
+  [[nodiscard]] std::int64_t last_plan_sample() const { return last_sample_ - hold_samples_; }
   /// True while the start pose is held (no command yet counts as holding).
-  bool holding() const { return last_sample_ < hold_samples_; }
+  [[nodiscard]] bool holding() const { return last_sample_ < hold_samples_; }
   /// True once every sample of the plan (k = 0..N−1) has been commanded.
-  bool finished() const { return last_plan_sample() + 1 >= static_cast<std::int64_t>(plan_.samples()); }
-  int hold_samples() const { return hold_samples_; }
+  [[nodiscard]] bool finished() const { return last_plan_sample() + 1 >= static_cast<std::int64_t>(plan_.samples()); }
+  [[nodiscard]] int hold_samples() const { return hold_samples_; }
   /// The measurement the last command was computed from.
-  const JointMeasurement& last_measurement() const { return measurement_; }
+  [[nodiscard]] const JointMeasurement& last_measurement() const { return measurement_; }
 
  private:
   const DiggingController& controller_;

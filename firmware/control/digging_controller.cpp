@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "firmware/model/configuration_trig.hpp"
 #include "firmware/model/kinematics.hpp"
 
 namespace excavator::control {
@@ -36,30 +37,35 @@ ControlOutput DiggingController::step(const TrajectorySample& desired, const Joi
     return out;  // zero force command: the caller's safe reaction decides what to hold
   }
 
-  // Primary controller, Eq. (7).
-  const model::RigidBodyTerms plan = model::rigid_body_terms(nominal_, desired.theta_rad, desired.theta_dot_rad_s,
-                                                             payload_kg, settings_.coriolis);
-  const model::TipJacobian jacobian_d = model::tip_jacobian(nominal_, desired.theta_rad);
+  // Primary controller, Eq. (7). The sines and cosines of θd are computed once and shared by
+  // D, C, G and the Jacobian (configuration_trig.hpp); C's sines only for the full model.
+  const model::ConfigurationTrig trig_d =
+      model::configuration_trig(desired.theta_rad, model::pair_sines_for(settings_.coriolis));
+  const model::ChainCoefficients chain = model::chain_coefficients(nominal_, payload_kg);  // θd and θ alike
+  const model::RigidBodyTerms plan =
+      model::rigid_body_terms(chain, trig_d, desired.theta_dot_rad_s, settings_.coriolis);
+  const model::TipJacobian jacobian_d = model::tip_jacobian(nominal_, trig_d.link);
   const JointVector load_d = -(jacobian_d.transpose() * desired.expected_force_on_tip_N);
   JointVector tau_ff = plan.gravity_G_Nm + model::friction_torque_Nm(nominal_, desired.theta_dot_rad_s) + load_d;
   tau_ff.noalias() += plan.inertia_D * desired.theta_ddot_rad_s2;
   tau_ff.noalias() += plan.coriolis_C * desired.theta_dot_rad_s;
+  // Γ is diagonal: Γ⁻¹ is one division per joint.
   const model::CylinderForces u_primary = tau_ff.cwiseQuotient(cyl_d.moment_arm_m);
 
-  // Secondary PD position–force controller, Eq. (10).
+  // Secondary PD position–force controller, Eq. (10). At θ only D and the Jacobian are
+  // needed: the differences' cosines, no sines.
   const double bucket_angle = model::bucket_angle_rad(measured.theta_rad);
-  const PlaneVector force = model::sensor_to_tip_force(measured.bucket_force, bucket_angle,
-                                                       nominal_.bucket_attack_offset_rad);
-  const model::TipJacobian jacobian = model::tip_jacobian(nominal_, measured.theta_rad);
+  const PlaneVector force =
+      model::sensor_to_tip_force(measured.bucket_force, bucket_angle, nominal_.bucket_attack_offset_rad);
+  const model::ConfigurationTrig trig = model::configuration_trig(measured.theta_rad, model::PairSines::omitted);
+  const model::TipJacobian jacobian = model::tip_jacobian(nominal_, trig.link);
   const JointVector load = -(jacobian.transpose() * force);
   const JointVector e = measured.theta_rad - desired.theta_rad;
   const JointVector e_dot = measured.theta_dot_rad_s - desired.theta_dot_rad_s;
   const JointVector pd_accel = -settings_.gains.kp_1_s2.cwiseProduct(e) - settings_.gains.kv_1_s.cwiseProduct(e_dot);
-  const model::RigidBodyTerms here =
-      model::rigid_body_terms(nominal_, measured.theta_rad, measured.theta_dot_rad_s, payload_kg,
-                              model::CoriolisModel::neglected);  // only D(θ) is needed here
+  const model::JointMatrix inertia = model::inertia_matrix_D(chain, trig);
   JointVector tau_secondary = -settings_.gains.kf.cwiseProduct(load - load_d);
-  tau_secondary.noalias() += here.inertia_D * pd_accel;
+  tau_secondary.noalias() += inertia * pd_accel;
   const model::CylinderForces u_secondary = tau_secondary.cwiseQuotient(cyl.moment_arm_m);
 
   // Total input, Eq. (11), within what the cylinders can push or pull.

@@ -46,7 +46,7 @@ enum class ControlStatus {
   non_finite,         ///< the command came out NaN or infinite (a non-finite input); zeroed
 };
 
-const char* to_string(ControlStatus status);
+[[nodiscard]] const char* to_string(ControlStatus status);
 
 struct ControlOutput {
   ControlStatus status = ControlStatus::ok;
@@ -63,9 +63,9 @@ class DiggingController {
   /// Keeps references: `nominal` must outlive the controller.
   DiggingController(const model::ExcavatorParameters& nominal, const ControllerSettings& settings);
 
-  ControlOutput step(const TrajectorySample& desired, const JointMeasurement& measured) const;
+  [[nodiscard]] ControlOutput step(const TrajectorySample& desired, const JointMeasurement& measured) const;
 
-  const model::CylinderForceLimits& force_limits() const { return limits_; }
+  [[nodiscard]] const model::CylinderForceLimits& force_limits() const { return limits_; }
 
  private:
   const model::ExcavatorParameters& nominal_;

@@ -8,7 +8,8 @@ namespace excavator::control {
 const char* to_string(GainDesignStatus status) {
   switch (status) {
     case GainDesignStatus::ok: return "ok";
-    case GainDesignStatus::overshoot_out_of_range: return "overshoot must lie strictly between 0 and 1 (a fraction: 0.10 for 10 %)";
+    case GainDesignStatus::overshoot_out_of_range:
+      return "overshoot must lie strictly between 0 and 1 (a fraction: 0.10 for 10 %)";
     case GainDesignStatus::settling_time_not_positive: return "settling time must be positive";
   }
   return "unknown";

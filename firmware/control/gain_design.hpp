@@ -15,7 +15,7 @@ struct TransientSpec {
 
 enum class GainDesignStatus { ok, overshoot_out_of_range, settling_time_not_positive };
 
-const char* to_string(GainDesignStatus status);
+[[nodiscard]] const char* to_string(GainDesignStatus status);
 
 struct PdGains {
   double damping_ratio = 0.0;
@@ -29,6 +29,6 @@ struct GainDesign {
   PdGains gains;
 };
 
-GainDesign design_pd_gains(const TransientSpec& spec);
+[[nodiscard]] GainDesign design_pd_gains(const TransientSpec& spec);
 
 }  // namespace excavator::control

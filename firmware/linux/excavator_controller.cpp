@@ -6,7 +6,6 @@
 // behind the HAL interfaces, with no heap allocation: the process counts its own allocations
 // over the loop and reports them.
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <vector>
@@ -17,6 +16,7 @@
 #include "firmware/program/bus_setup.hpp"
 #include "firmware/program/controller_log_file.hpp"
 #include "firmware/program/dig_options.hpp"
+#include "firmware/program/json_writer.hpp"
 #include "firmware/program/loop_statistics_json.hpp"
 #include "firmware/program/program_main.hpp"
 #include "firmware/program/stroke_plan.hpp"
@@ -58,7 +58,8 @@ exit codes: 0 dig done; 2 bad option or configuration; 3 the dig ended in safe h
 
 int main(int argc, char** argv) {
   using namespace excavator;
-  const program::ProgramInfo info{"excavator-controller", kUsage,
+  const program::ProgramInfo info{"excavator-controller",
+                                  kUsage,
                                   {"can", "mode", "scenario", "config", "out", "fifo-priority"},
                                   {"reduced-model", "quiet"}};
   return program::run_program(info, argc, argv, [](const program::CommandLine& cli) {
@@ -96,10 +97,12 @@ int main(int argc, char** argv) {
     loop.mode = mode_name == "lockstep" ? app::LoopMode::lockstep : app::LoopMode::realtime;
     loop.subinterval_ns = static_cast<std::int64_t>(std::llround(cfg.timing.subinterval_s * 1e9));
     loop.subintervals_per_sample = per_sample;
-    loop.lockstep_reply_timeout_ns = static_cast<std::int64_t>(std::llround(cfg.runtime.lockstep_reply_timeout_s * 1e9));
+    loop.lockstep_reply_timeout_ns =
+        static_cast<std::int64_t>(std::llround(cfg.runtime.lockstep_reply_timeout_s * 1e9));
     // Safety net: waiting for the plant, the hold, the plan, the hold after it, and as much again.
-    loop.max_ticks = 2 * (static_cast<std::uint64_t>(samples) * static_cast<std::uint64_t>(per_sample) +
-                          static_cast<std::uint64_t>(std::llround(cfg.runtime.plant_wait_timeout_s / cfg.timing.subinterval_s)));
+    loop.max_ticks =
+        2 * (static_cast<std::uint64_t>(samples) * static_cast<std::uint64_t>(per_sample) +
+             static_cast<std::uint64_t>(std::llround(cfg.runtime.plant_wait_timeout_s / cfg.timing.subinterval_s)));
 
     const hal::os::RealtimeSetupReport rt = hal::os::prepare_realtime_process(fifo_priority);
     if (!rt.warnings.empty()) std::cerr << "excavator-controller: warning: " << rt.warnings;
@@ -113,33 +116,45 @@ int main(int argc, char** argv) {
 
     const bool done = dig.state() == hal::io::ControllerState::done && dig.finished();
     if (!quiet) {
-      std::cout << "excavator-controller: " << ticks << " ticks, state " << hal::io::to_string(dig.state()) << ", fault "
-                << hal::io::to_string(dig.fault()) << ", rejected frames " << link.rejections().total()
+      std::cout << "excavator-controller: " << ticks << " ticks, state " << hal::io::to_string(dig.state())
+                << ", fault " << hal::io::to_string(dig.fault()) << ", rejected frames " << link.rejections().total()
                 << ", heap allocations in loop " << (allocations_after - allocations_before) << '\n';
     }
     if (const auto out = cli.value("out")) {
       std::filesystem::create_directories(*out);
       program::write_controller_log(std::filesystem::path(*out) / "controller_samples.csv", log.records());
       const hal::link::RejectionCounters& rj = link.rejections();
-      std::ofstream json(std::filesystem::path(*out) / "controller.json");
-      json << "{\n  \"mode\": \"" << mode_name << "\",\n  \"scenario\": \"" << scenario_name
-           << "\",\n  \"state\": \"" << hal::io::to_string(dig.state()) << "\",\n  \"fault\": \""
-           << hal::io::to_string(dig.fault()) << "\",\n  \"fault_tick\": " << dig.fault_tick()
-           << ",\n  \"last_complete_sensor_tick\": " << dig.last_complete_tick()
-           << ",\n  \"fault_catch_up_ticks\": " << dig.fault_catch_up_ticks()
-           << ",\n  \"hold_start_tick\": " << dig.hold_start_tick()
-           << ",\n  \"heap_allocations_in_loop\": " << (allocations_after - allocations_before)
-           << ",\n  \"allocations_counted\": " << (hal::os::heap_allocations_counted() ? "true" : "false")
-           << ",\n  \"memory_locked\": " << (rt.memory_locked ? "true" : "false")
-           << ",\n  \"fifo_scheduling\": " << (rt.fifo_scheduling ? "true" : "false")
-           << ",\n  \"log_dropped\": " << log.dropped() << ",\n  \"rejected_frames\": {\"bad_crc\": " << rj.bad_crc
-           << ", \"bad_counter\": " << rj.bad_counter << ", \"wrong_length\": " << rj.wrong_length
-           << ", \"out_of_range\": " << rj.out_of_range << ", \"foreign_id\": " << rj.foreign_id
-           << ", \"total\": " << rj.total() << "},\n  \"lost_frames\": " << rj.lost
-           << ",\n  \"frames_sent\": " << link.sends().sent << ",\n  \"frames_not_encodable\": "
-           << link.sends().unencodable << ",\n  \"frames_refused_by_bus\": " << link.sends().bus_refused
-           << ",\n  \"loop\": " << program::loop_statistics_json(stats) << "\n}\n";
-      if (!json) throw std::runtime_error("cannot write controller.json in " + *out);
+      program::JsonWriter json;
+      json.begin_object();
+      json.key("mode").string(mode_name);
+      json.key("scenario").string(scenario_name);
+      json.key("state").string(hal::io::to_string(dig.state()));
+      json.key("fault").string(hal::io::to_string(dig.fault()));
+      json.key("fault_tick").integer(dig.fault_tick());
+      json.key("last_complete_sensor_tick").integer(dig.last_complete_tick());
+      json.key("fault_catch_up_ticks").integer(dig.fault_catch_up_ticks());
+      json.key("hold_start_tick").integer(dig.hold_start_tick());
+      json.key("heap_allocations_in_loop").integer(allocations_after - allocations_before);
+      json.key("allocations_counted").boolean(hal::os::heap_allocations_counted());
+      json.key("memory_locked").boolean(rt.memory_locked);
+      json.key("fifo_scheduling").boolean(rt.fifo_scheduling);
+      json.key("log_dropped").integer(log.dropped());
+      json.key("rejected_frames").begin_object();
+      json.key("bad_crc").integer(rj.bad_crc);
+      json.key("bad_counter").integer(rj.bad_counter);
+      json.key("wrong_length").integer(rj.wrong_length);
+      json.key("out_of_range").integer(rj.out_of_range);
+      json.key("foreign_id").integer(rj.foreign_id);
+      json.key("total").integer(rj.total());
+      json.end_object();
+      json.key("lost_frames").integer(rj.lost);
+      json.key("frames_sent").integer(link.sends().sent);
+      json.key("frames_not_encodable").integer(link.sends().unencodable);
+      json.key("frames_refused_by_bus").integer(link.sends().bus_refused);
+      json.key("loop");
+      program::write_loop_statistics(json, stats);
+      json.end_object();
+      program::write_json_file(std::filesystem::path(*out) / "controller.json", json);
     }
     return done ? 0 : 3;
   });

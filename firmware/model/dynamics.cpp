@@ -2,43 +2,10 @@
 
 #include <cmath>
 
-#include <Eigen/Cholesky>
+#include "firmware/model/positive_definite_solve.hpp"
 
 namespace excavator::model {
 namespace {
-
-// The chain is easiest to write in absolute link angles φ = S·θ (φ2 = θ2, φ3 = θ2+θ3,
-// φ4 = θ2+θ3+θ4), where S is lower-triangular ones. In φ the kinetic energy is ½·ωᵀ·M(φ)·ω with
-// M_ij = k_ij·cos(φ_i − φ_j): the k_ij below are the constant mass–length products. Then
-// D = Sᵀ·M·S, C = Sᵀ·C_φ·S and G = Sᵀ·G_φ, and every property of M carries over to D.
-struct ChainCoefficients {
-  JointMatrix k = JointMatrix::Zero();  // kg·m²
-  JointVector gravity_moment_kg_m = JointVector::Zero();  // Σ m·r along each absolute link
-};
-
-ChainCoefficients chain_coefficients(const ExcavatorParameters& p, double payload_kg) {
-  const double m2 = p.boom.mass_kg;
-  const double m3 = p.arm.mass_kg;
-  const double m4 = p.bucket.mass_kg + payload_kg;
-  const double a2 = p.boom.length_m;
-  const double a3 = p.arm.length_m;
-  const double c2 = p.boom.com_from_joint_m;
-  const double c3 = p.arm.com_from_joint_m;
-  const double c4 = p.bucket.com_from_joint_m;
-  ChainCoefficients cc;
-  cc.k(0, 0) = p.boom.inertia_about_com_kg_m2 + m2 * c2 * c2 + (m3 + m4) * a2 * a2;
-  cc.k(1, 1) = p.arm.inertia_about_com_kg_m2 + m3 * c3 * c3 + m4 * a3 * a3;
-  cc.k(2, 2) = p.bucket.inertia_about_com_kg_m2 + m4 * c4 * c4;
-  cc.k(0, 1) = cc.k(1, 0) = (m3 * c3 + m4 * a3) * a2;
-  cc.k(0, 2) = cc.k(2, 0) = m4 * c4 * a2;
-  cc.k(1, 2) = cc.k(2, 1) = m4 * c4 * a3;
-  cc.gravity_moment_kg_m << m2 * c2 + (m3 + m4) * a2, m3 * c3 + m4 * a3, m4 * c4;
-  return cc;
-}
-
-JointVector absolute_angles(const JointVector& theta) {
-  return JointVector(theta(0), theta(0) + theta(1), theta(0) + theta(1) + theta(2));
-}
 
 // Sᵀ·A·S for the lower-triangular ones S, written out: (Sᵀ·A·S)_ij = Σ_{a≥i} Σ_{b≥j} A_ab.
 JointMatrix congruence_with_s(const JointMatrix& a) {
@@ -56,38 +23,117 @@ JointMatrix congruence_with_s(const JointMatrix& a) {
 }
 
 // Sᵀ·v: (Sᵀ·v)_i = Σ_{a≥i} v_a.
-JointVector transpose_s_times(const JointVector& v) {
-  return JointVector(v(0) + v(1) + v(2), v(1) + v(2), v(2));
+JointVector transpose_s_times(const JointVector& v) { return JointVector(v(0) + v(1) + v(2), v(1) + v(2), v(2)); }
+
+// ω = S·θ̇, the absolute link rates: the same sums as φ = S·θ.
+JointVector link_rates(const JointVector& theta_dot_rad_s) {
+  return JointVector(theta_dot_rad_s(0), theta_dot_rad_s(0) + theta_dot_rad_s(1),
+                     theta_dot_rad_s(0) + theta_dot_rad_s(1) + theta_dot_rad_s(2));
+}
+
+// cos and sin of φi − φi, which the direct call gives as 1 and 0 for a finite angle and NaN
+// for a non-finite one: φi − φi is 0 or NaN, so 1 + (φi − φi) and (φi − φi) give the same.
+double cos_of_own_difference(double phi) { return 1.0 + (phi - phi); }
+double sin_of_own_difference(double phi) { return phi - phi; }
+
+// The sines of the pair differences, for a table computed without them.
+JointVector pair_sines(const LinkAngleTrig& link) {
+  const JointVector& phi = link.angle_rad;
+  return JointVector(std::sin(phi(0) - phi(1)), std::sin(phi(0) - phi(2)), std::sin(phi(1) - phi(2)));
+}
+
+// M_ij = k_ij·cos(φi − φj) in absolute link angles (see chain_coefficients), filled from the
+// three distinct differences (cos is even).
+JointMatrix link_frame_inertia(const ChainCoefficients& cc, const ConfigurationTrig& trig) {
+  const JointVector& phi = trig.link.angle_rad;
+  const JointVector& c = trig.pair.cos;
+  JointMatrix m;
+  m(0, 0) = cc.k(0, 0) * cos_of_own_difference(phi(0));
+  m(1, 1) = cc.k(1, 1) * cos_of_own_difference(phi(1));
+  m(2, 2) = cc.k(2, 2) * cos_of_own_difference(phi(2));
+  m(0, 1) = cc.k(0, 1) * c(0);
+  m(1, 0) = cc.k(1, 0) * c(0);
+  m(0, 2) = cc.k(0, 2) * c(1);
+  m(2, 0) = cc.k(2, 0) * c(1);
+  m(1, 2) = cc.k(1, 2) * c(2);
+  m(2, 1) = cc.k(2, 1) * c(2);
+  return m;
+}
+
+// Christoffel form in φ: C_ij = k_ij·sin(φi − φj)·ω_j. Then Ṁ − 2C has entries
+// −k_ij·sin(φi − φj)·(ωi + ωj), which is skew because k is symmetric and sin odd. The pairs
+// with i > j take the negated sine of (j, i) (sin is odd).
+JointMatrix link_frame_coriolis(const ChainCoefficients& cc, const JointVector& phi, const JointVector& s,
+                                const JointVector& omega) {
+  JointMatrix c;
+  c(0, 0) = cc.k(0, 0) * sin_of_own_difference(phi(0)) * omega(0);
+  c(1, 1) = cc.k(1, 1) * sin_of_own_difference(phi(1)) * omega(1);
+  c(2, 2) = cc.k(2, 2) * sin_of_own_difference(phi(2)) * omega(2);
+  c(0, 1) = cc.k(0, 1) * s(0) * omega(1);
+  c(1, 0) = cc.k(1, 0) * -s(0) * omega(0);
+  c(0, 2) = cc.k(0, 2) * s(1) * omega(2);
+  c(2, 0) = cc.k(2, 0) * -s(1) * omega(0);
+  c(1, 2) = cc.k(1, 2) * s(2) * omega(2);
+  c(2, 1) = cc.k(2, 1) * -s(2) * omega(1);
+  return c;
 }
 
 }  // namespace
 
-RigidBodyTerms rigid_body_terms(const ExcavatorParameters& p, const JointVector& theta_rad,
-                                const JointVector& theta_dot_rad_s, double payload_kg,
-                                CoriolisModel coriolis) {
-  const ChainCoefficients cc = chain_coefficients(p, payload_kg);
-  const JointVector phi = absolute_angles(theta_rad);
-  const JointVector omega = absolute_angles(theta_dot_rad_s);  // S·θ̇, same sums
-  JointMatrix m_phi;
-  JointMatrix c_phi;
-  for (int i = 0; i < kJoints; ++i) {
-    for (int j = 0; j < kJoints; ++j) {
-      const double d = phi(i) - phi(j);
-      m_phi(i, j) = cc.k(i, j) * std::cos(d);
-      // Christoffel form in φ: C_ij = k_ij·sin(φ_i − φ_j)·ω_j. Then Ṁ − 2C has entries
-      // −k_ij·sin(φ_i − φ_j)·(ω_i + ω_j), which is skew because k is symmetric and sin odd.
-      c_phi(i, j) = cc.k(i, j) * std::sin(d) * omega(j);
+// The chain is easiest to write in absolute link angles φ = S·θ (φ2 = θ2, φ3 = θ2+θ3,
+// φ4 = θ2+θ3+θ4), where S is lower-triangular ones. In φ the kinetic energy is ½·ωᵀ·M(φ)·ω with
+// M_ij = k_ij·cos(φ_i − φ_j): the k_ij below are the constant mass–length products. Then
+// D = Sᵀ·M·S, C = Sᵀ·C_φ·S and G = Sᵀ·G_φ, and every property of M carries over to D.
+ChainCoefficients chain_coefficients(const ExcavatorParameters& p, double payload_kg) {
+  const double m2 = p.boom.mass_kg;
+  const double m3 = p.arm.mass_kg;
+  const double m4 = p.bucket.mass_kg + payload_kg;
+  const double a2 = p.boom.length_m;
+  const double a3 = p.arm.length_m;
+  const double c2 = p.boom.com_from_joint_m;
+  const double c3 = p.arm.com_from_joint_m;
+  const double c4 = p.bucket.com_from_joint_m;
+  ChainCoefficients cc;
+  cc.k(0, 0) = p.boom.inertia_about_com_kg_m2 + m2 * c2 * c2 + (m3 + m4) * a2 * a2;
+  cc.k(1, 1) = p.arm.inertia_about_com_kg_m2 + m3 * c3 * c3 + m4 * a3 * a3;
+  cc.k(2, 2) = p.bucket.inertia_about_com_kg_m2 + m4 * c4 * c4;
+  cc.k(0, 1) = cc.k(1, 0) = (m3 * c3 + m4 * a3) * a2;
+  cc.k(0, 2) = cc.k(2, 0) = m4 * c4 * a2;
+  cc.k(1, 2) = cc.k(2, 1) = m4 * c4 * a3;
+  cc.gravity_moment_kg_m << m2 * c2 + (m3 + m4) * a2, m3 * c3 + m4 * a3, m4 * c4;
+  cc.gravity_m_s2 = p.gravity_m_s2;
+  return cc;
+}
+
+RigidBodyTerms rigid_body_terms(const ChainCoefficients& chain, const ConfigurationTrig& trig,
+                                const JointVector& theta_dot_rad_s, CoriolisModel coriolis) {
+  RigidBodyTerms terms;
+  terms.inertia_D = congruence_with_s(link_frame_inertia(chain, trig));
+  if (coriolis == CoriolisModel::full) {
+    const JointVector omega = link_rates(theta_dot_rad_s);
+    if (trig.pair.has_sines) {
+      terms.coriolis_C = congruence_with_s(link_frame_coriolis(chain, trig.link.angle_rad, trig.pair.sin, omega));
+    } else {
+      terms.coriolis_C =
+          congruence_with_s(link_frame_coriolis(chain, trig.link.angle_rad, pair_sines(trig.link), omega));
     }
   }
   JointVector g_phi;
   for (int i = 0; i < kJoints; ++i) {
-    g_phi(i) = p.gravity_m_s2 * cc.gravity_moment_kg_m(i) * std::cos(phi(i));
+    g_phi(i) = chain.gravity_m_s2 * chain.gravity_moment_kg_m(i) * trig.link.cos(i);
   }
-  RigidBodyTerms terms;
-  terms.inertia_D = congruence_with_s(m_phi);
-  terms.coriolis_C = coriolis == CoriolisModel::full ? congruence_with_s(c_phi) : JointMatrix::Zero();
   terms.gravity_G_Nm = transpose_s_times(g_phi);
   return terms;
+}
+
+RigidBodyTerms rigid_body_terms(const ExcavatorParameters& p, const JointVector& theta_rad,
+                                const JointVector& theta_dot_rad_s, double payload_kg, CoriolisModel coriolis) {
+  return rigid_body_terms(chain_coefficients(p, payload_kg), configuration_trig(theta_rad, pair_sines_for(coriolis)),
+                          theta_dot_rad_s, coriolis);
+}
+
+JointMatrix inertia_matrix_D(const ChainCoefficients& chain, const ConfigurationTrig& trig) {
+  return congruence_with_s(link_frame_inertia(chain, trig));
 }
 
 JointVector friction_torque_Nm(const ExcavatorParameters& p, const JointVector& theta_dot_rad_s) {
@@ -104,29 +150,36 @@ JointVector inverse_dynamics_Nm(const ExcavatorParameters& p, const JointVector&
   return tau;
 }
 
+JointVector forward_dynamics_rad_s2(const ExcavatorParameters& p, const ChainCoefficients& chain,
+                                    const ConfigurationTrig& trig, const JointVector& theta_dot_rad_s,
+                                    const JointVector& torque_Nm) {
+  const RigidBodyTerms t = rigid_body_terms(chain, trig, theta_dot_rad_s);
+  JointVector rhs = torque_Nm - t.gravity_G_Nm - friction_torque_Nm(p, theta_dot_rad_s);
+  rhs.noalias() -= t.coriolis_C * theta_dot_rad_s;
+  // D is symmetric positive definite: LLᵀ is the cheapest stable solve.
+  return solve_positive_definite(t.inertia_D, rhs);
+}
+
 JointVector forward_dynamics_rad_s2(const ExcavatorParameters& p, const JointVector& theta_rad,
                                     const JointVector& theta_dot_rad_s, const JointVector& torque_Nm,
                                     double payload_kg) {
-  const RigidBodyTerms t = rigid_body_terms(p, theta_rad, theta_dot_rad_s, payload_kg);
-  JointVector rhs = torque_Nm - t.gravity_G_Nm - friction_torque_Nm(p, theta_dot_rad_s);
-  rhs.noalias() -= t.coriolis_C * theta_dot_rad_s;
-  // D is symmetric positive definite: LLᵀ is the cheapest stable solve (fixed size, no heap).
-  return t.inertia_D.llt().solve(rhs);
+  return forward_dynamics_rad_s2(p, chain_coefficients(p, payload_kg),
+                                 configuration_trig(theta_rad, PairSines::computed), theta_dot_rad_s, torque_Nm);
 }
 
-double kinetic_energy_J(const ExcavatorParameters& p, const JointVector& theta_rad,
-                        const JointVector& theta_dot_rad_s, double payload_kg) {
+double kinetic_energy_J(const ExcavatorParameters& p, const JointVector& theta_rad, const JointVector& theta_dot_rad_s,
+                        double payload_kg) {
   const RigidBodyTerms t = rigid_body_terms(p, theta_rad, theta_dot_rad_s, payload_kg, CoriolisModel::neglected);
   return 0.5 * theta_dot_rad_s.dot(t.inertia_D * theta_dot_rad_s);
 }
 
 double potential_energy_J(const ExcavatorParameters& p, const JointVector& theta_rad, double payload_kg) {
   const ChainCoefficients cc = chain_coefficients(p, payload_kg);
-  const JointVector phi = absolute_angles(theta_rad);
+  const LinkAngleTrig link = link_angle_trig(theta_rad);
   // z of each centre of mass is a sum of link sines; grouping by absolute angle gives
   // V = g·Σ_i (Σ m·r)_i·sin(φ_i), whose θ-gradient is exactly G above.
   double v = 0.0;
-  for (int i = 0; i < kJoints; ++i) v += cc.gravity_moment_kg_m(i) * std::sin(phi(i));
+  for (int i = 0; i < kJoints; ++i) v += cc.gravity_moment_kg_m(i) * link.sin(i);
   return p.gravity_m_s2 * v;
 }
 

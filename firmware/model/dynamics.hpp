@@ -9,7 +9,11 @@
 /// and leaves its inertia about the centre of mass unchanged).
 ///
 /// C is built from the Christoffel symbols of D, so Ḋ − 2C is skew-symmetric (tests prove it).
+/// The functions that take a ConfigurationTrig (configuration_trig.hpp) compute the same bits
+/// as those taking θ from the sines and cosines computed once for that configuration, so the
+/// kinematics, D, C and G at one pose call the C library's trigonometry once.
 /// All functions: O(1), no allocation, no failure mode (finite inputs give finite outputs).
+#include "firmware/model/configuration_trig.hpp"
 #include "firmware/model/excavator_parameters.hpp"
 
 namespace excavator::model {
@@ -18,6 +22,11 @@ namespace excavator::model {
 /// excavator moves slowly; the switch selects it for the controller's nominal model.
 enum class CoriolisModel { full, neglected };
 
+/// The differences' sines are needed for C only: what to ask configuration_trig() for.
+[[nodiscard]] constexpr PairSines pair_sines_for(CoriolisModel coriolis) {
+  return coriolis == CoriolisModel::full ? PairSines::computed : PairSines::omitted;
+}
+
 struct RigidBodyTerms {
   JointMatrix inertia_D = JointMatrix::Zero();   ///< kg·m², symmetric positive definite
   JointMatrix coriolis_C = JointMatrix::Zero();  ///< kg·m²/s; C·θ̇ is the velocity torque
@@ -25,29 +34,56 @@ struct RigidBodyTerms {
 };
 
 /// D, C and G at one state. `payload_kg` is the soil carried in the bucket.
-RigidBodyTerms rigid_body_terms(const ExcavatorParameters& p, const JointVector& theta_rad,
-                                const JointVector& theta_dot_rad_s, double payload_kg,
-                                CoriolisModel coriolis = CoriolisModel::full);
+[[nodiscard]] RigidBodyTerms rigid_body_terms(const ExcavatorParameters& p, const JointVector& theta_rad,
+                                              const JointVector& theta_dot_rad_s, double payload_kg,
+                                              CoriolisModel coriolis = CoriolisModel::full);
+
+/// The mass–length products of the chain carrying `payload_kg`: what D, C and G need besides
+/// the configuration. They change only with the payload, so a caller evaluating several poses
+/// with one payload computes them once.
+struct ChainCoefficients {
+  JointMatrix k = JointMatrix::Zero();                    ///< M_ij = k_ij·cos(φi − φj), kg·m²
+  JointVector gravity_moment_kg_m = JointVector::Zero();  ///< Σ m·r along each absolute link
+  double gravity_m_s2 = 0.0;
+};
+[[nodiscard]] ChainCoefficients chain_coefficients(const ExcavatorParameters& p, double payload_kg);
+
+/// D, C and G from the chain's coefficients and the table of θ: bit for bit the θ-taking
+/// version. A table without the differences' sines (`trig.pair.has_sines` false) serves the
+/// reduced model as it is; with `coriolis == full` the sines are then computed here (the same
+/// values, 3 more sincos calls).
+[[nodiscard]] RigidBodyTerms rigid_body_terms(const ChainCoefficients& chain, const ConfigurationTrig& trig,
+                                              const JointVector& theta_dot_rad_s,
+                                              CoriolisModel coriolis = CoriolisModel::full);
+
+/// D alone (the differences' cosines suffice): bit for bit rigid_body_terms(…).inertia_D.
+[[nodiscard]] JointMatrix inertia_matrix_D(const ChainCoefficients& chain, const ConfigurationTrig& trig);
 
 /// β·θ̇, N·m.
-JointVector friction_torque_Nm(const ExcavatorParameters& p, const JointVector& theta_dot_rad_s);
+[[nodiscard]] JointVector friction_torque_Nm(const ExcavatorParameters& p, const JointVector& theta_dot_rad_s);
 
 /// Inverse dynamics: the joint torque that gives θ̈ at (θ, θ̇) with no external force, N·m.
-JointVector inverse_dynamics_Nm(const ExcavatorParameters& p, const JointVector& theta_rad,
-                                const JointVector& theta_dot_rad_s, const JointVector& theta_ddot_rad_s2,
-                                double payload_kg, CoriolisModel coriolis = CoriolisModel::full);
+[[nodiscard]] JointVector inverse_dynamics_Nm(const ExcavatorParameters& p, const JointVector& theta_rad,
+                                              const JointVector& theta_dot_rad_s, const JointVector& theta_ddot_rad_s2,
+                                              double payload_kg, CoriolisModel coriolis = CoriolisModel::full);
 
 /// Forward dynamics: θ̈ under joint torque τ (all non-inertial terms already included in τ's
 /// complement: θ̈ = D⁻¹(τ − C·θ̇ − G − β·θ̇)), rad/s².
-JointVector forward_dynamics_rad_s2(const ExcavatorParameters& p, const JointVector& theta_rad,
-                                    const JointVector& theta_dot_rad_s, const JointVector& torque_Nm,
-                                    double payload_kg);
+[[nodiscard]] JointVector forward_dynamics_rad_s2(const ExcavatorParameters& p, const JointVector& theta_rad,
+                                                  const JointVector& theta_dot_rad_s, const JointVector& torque_Nm,
+                                                  double payload_kg);
+
+/// The same from the chain's coefficients and the table of θ. D⁻¹ is applied by the Cholesky
+/// solve of positive_definite_solve.hpp, bit for bit Eigen's LLT.
+[[nodiscard]] JointVector forward_dynamics_rad_s2(const ExcavatorParameters& p, const ChainCoefficients& chain,
+                                                  const ConfigurationTrig& trig, const JointVector& theta_dot_rad_s,
+                                                  const JointVector& torque_Nm);
 
 /// ½·θ̇ᵀ·D·θ̇, J.
-double kinetic_energy_J(const ExcavatorParameters& p, const JointVector& theta_rad,
-                        const JointVector& theta_dot_rad_s, double payload_kg);
+[[nodiscard]] double kinetic_energy_J(const ExcavatorParameters& p, const JointVector& theta_rad,
+                                      const JointVector& theta_dot_rad_s, double payload_kg);
 
 /// Σ mᵢ·g·zᵢ of the centres of mass (zero at the base frame's height), J. G = ∂V/∂θ.
-double potential_energy_J(const ExcavatorParameters& p, const JointVector& theta_rad, double payload_kg);
+[[nodiscard]] double potential_energy_J(const ExcavatorParameters& p, const JointVector& theta_rad, double payload_kg);
 
 }  // namespace excavator::model

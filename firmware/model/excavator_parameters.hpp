@@ -10,7 +10,7 @@ namespace excavator::model {
 
 /// One rigid link of the planar chain.
 struct LinkParameters {
-  double length_m = 0.0;          ///< joint axis to next joint axis (a2, a3, a4: bucket tip)
+  double length_m = 0.0;  ///< joint axis to next joint axis (a2, a3, a4: bucket tip)
   double mass_kg = 0.0;
   double com_from_joint_m = 0.0;  ///< centre of mass on the line joint → next joint
   double inertia_about_com_kg_m2 = 0.0;
@@ -78,8 +78,8 @@ struct ExcavatorParameters {
   /// soil resists along the cutting direction; the planner sets θ234 = path tangent + this
   /// offset so the bucket cuts along its path, and the force sensor is aligned with it.
   double bucket_attack_offset_rad = 0.0;
-  double bucket_width_m = 0.0;     ///< b in Eq. (3)
-  double bucket_volume_m3 = 0.0;   ///< V_b in Eq. (3)
+  double bucket_width_m = 0.0;    ///< b in Eq. (3)
+  double bucket_volume_m3 = 0.0;  ///< V_b in Eq. (3)
 };
 
 }  // namespace excavator::model

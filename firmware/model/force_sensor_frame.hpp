@@ -13,10 +13,16 @@ namespace excavator::model {
 using hal::io::SensorForce;
 
 /// Unit vector of the bucket's cutting direction at bucket angle θ234.
-PlaneVector bucket_cutting_direction(double bucket_angle_rad, double axis_offset_rad);
+[[nodiscard]] PlaneVector bucket_cutting_direction(double bucket_angle_rad, double axis_offset_rad);
 
-SensorForce tip_force_to_sensor(const PlaneVector& force_on_tip_N, double bucket_angle_rad, double axis_offset_rad);
+[[nodiscard]] SensorForce tip_force_to_sensor(const PlaneVector& force_on_tip_N, double bucket_angle_rad,
+                                              double axis_offset_rad);
 
-PlaneVector sensor_to_tip_force(const SensorForce& sensor, double bucket_angle_rad, double axis_offset_rad);
+/// The same for a cutting direction already computed (bucket_cutting_direction()): bit for bit
+/// the result from the angle it was computed from.
+[[nodiscard]] SensorForce tip_force_to_sensor(const PlaneVector& force_on_tip_N, const PlaneVector& cutting_direction);
+
+[[nodiscard]] PlaneVector sensor_to_tip_force(const SensorForce& sensor, double bucket_angle_rad,
+                                              double axis_offset_rad);
 
 }  // namespace excavator::model

@@ -15,21 +15,21 @@ struct CylinderForceLimits {
   CylinderForces pull_N = CylinderForces::Zero();  ///< largest retracting force (annulus side), > 0
 };
 
-CylinderForceLimits cylinder_force_limits(const HydraulicParameters& h);
+[[nodiscard]] CylinderForceLimits cylinder_force_limits(const HydraulicParameters& h);
 
 /// Clamps each force to [−pull, +push]; returns the number of cylinders that were clamped.
 int saturate_cylinder_forces(const CylinderForceLimits& limits, CylinderForces& forces_N);
 
 struct CylinderState {
-  bool assembled = false;                       ///< false: the bucket four-bar cannot close at this θ4
+  bool assembled = false;  ///< false: the bucket four-bar cannot close at this θ4
   CylinderForces length_m = CylinderForces::Zero();
   JointVector moment_arm_m = JointVector::Zero();  ///< diagonal of Γ: dL_i/dθ_i
 };
 
 /// Lengths and moment arms at one configuration.
-CylinderState cylinder_state(const HydraulicParameters& h, const JointVector& theta_rad);
+[[nodiscard]] CylinderState cylinder_state(const HydraulicParameters& h, const JointVector& theta_rad);
 
 /// Γ(θ) as a diagonal matrix (each cylinder turns one joint). Zero where not assembled.
-JointMatrix moment_arm_matrix_Gamma(const HydraulicParameters& h, const JointVector& theta_rad);
+[[nodiscard]] JointMatrix moment_arm_matrix_Gamma(const HydraulicParameters& h, const JointVector& theta_rad);
 
 }  // namespace excavator::model

@@ -35,8 +35,7 @@ bool within_joint_limits(const JointLimits& limits, const JointVector& theta_rad
   return true;
 }
 
-IkResult inverse_kinematics(const ExcavatorParameters& p, const PlaneVector& tip_m,
-                            double bucket_angle_rad) {
+IkResult inverse_kinematics(const ExcavatorParameters& p, const PlaneVector& tip_m, double bucket_angle_rad) {
   IkResult result;
   if (!std::isfinite(tip_m.x()) || !std::isfinite(tip_m.y()) || !std::isfinite(bucket_angle_rad)) {
     return result;  // unreachable: no finite pose reaches a non-finite target
@@ -52,8 +51,7 @@ IkResult inverse_kinematics(const ExcavatorParameters& p, const PlaneVector& tip
     return result;
   }
   const double theta3 = -std::acos(cos_theta3);  // arm-down branch
-  const double theta2 =
-      std::atan2(rz, rx) - std::atan2(a3 * std::sin(theta3), a2 + a3 * std::cos(theta3));
+  const double theta2 = std::atan2(rz, rx) - std::atan2(a3 * std::sin(theta3), a2 + a3 * std::cos(theta3));
   // θ234 may come from a continuous (unwrapped) tangent angle; a revolute joint's angle is
   // only defined modulo 2π, and every joint range lies within (−π, π], so wrap there.
   result.theta_rad = JointVector(wrap_to_pi(theta2), theta3, wrap_to_pi(bucket_angle_rad - theta2 - theta3));

@@ -10,22 +10,24 @@ namespace excavator::model {
 
 enum class IkStatus {
   ok,
-  unreachable,          ///< the wrist lies beyond the boom+arm reach or inside its dead zone
-  joint_limit_violated, ///< a solution exists but leaves the configured joint limits
+  unreachable,           ///< the wrist lies beyond the boom+arm reach or inside its dead zone
+  joint_limit_violated,  ///< a solution exists but leaves the configured joint limits
 };
 
-const char* to_string(IkStatus status);
+[[nodiscard]] const char* to_string(IkStatus status);
 
 struct IkResult {
   IkStatus status = IkStatus::unreachable;
-  JointVector theta_rad = JointVector::Zero();  ///< valid only when status == ok (else zeros or the out-of-limit solution)
-  int violated_joint = -1;                       ///< 0..2 when status == joint_limit_violated
+  JointVector theta_rad =
+      JointVector::Zero();  ///< valid only when status == ok (else zeros or the out-of-limit solution)
+  int violated_joint = -1;  ///< 0..2 when status == joint_limit_violated
 };
 
-IkResult inverse_kinematics(const ExcavatorParameters& p, const PlaneVector& tip_m,
-                            double bucket_angle_rad);
+[[nodiscard]] IkResult inverse_kinematics(const ExcavatorParameters& p, const PlaneVector& tip_m,
+                                          double bucket_angle_rad);
 
 /// True when every joint lies inside [lower, upper] (inclusive).
-bool within_joint_limits(const JointLimits& limits, const JointVector& theta_rad, int* violated_joint = nullptr);
+[[nodiscard]] bool within_joint_limits(const JointLimits& limits, const JointVector& theta_rad,
+                                       int* violated_joint = nullptr);
 
 }  // namespace excavator::model

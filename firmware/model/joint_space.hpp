@@ -16,8 +16,8 @@ using hal::io::CylinderForces;
 using hal::io::JointVector;
 using hal::io::kJoints;
 
-using JointMatrix = Eigen::Matrix<double, kJoints, kJoints>; ///< D, C, Γ, gains
-using PlaneVector = Eigen::Vector2d;                         ///< (x, z) in the base frame X0Z0
-using TipJacobian = Eigen::Matrix<double, 2, kJoints>;       ///< ∂(x, z)/∂θ, m/rad
+using JointMatrix = Eigen::Matrix<double, kJoints, kJoints>;  ///< D, C, Γ, gains
+using PlaneVector = Eigen::Vector2d;                          ///< (x, z) in the base frame X0Z0
+using TipJacobian = Eigen::Matrix<double, 2, kJoints>;        ///< ∂(x, z)/∂θ, m/rad
 
 }  // namespace excavator::model

@@ -26,8 +26,7 @@ double cut_depth_m(const SoilProfile& soil, const PlaneVector& tip_m) {
   return std::max(soil.surface_z_m - tip_m.y(), 0.0);
 }
 
-void advance_cut(const SoilProfile& soil, const BucketCapacity& bucket, SoilCutState& state,
-                 const PlaneVector& tip_m) {
+void advance_cut(const SoilProfile& soil, const BucketCapacity& bucket, SoilCutState& state, const PlaneVector& tip_m) {
   if (!state.started) {
     state.started = true;
     state.last_tip_m = tip_m;
@@ -44,8 +43,8 @@ void advance_cut(const SoilProfile& soil, const BucketCapacity& bucket, SoilCutS
   const double kept = slice_m3 > 0.0 ? std::min(room_m3 / slice_m3, 1.0) : 0.0;
   const LayerSplit split = split_by_layer(soil, depth);
   state.volume_m3 += kept * slice_m3;
-  state.mass_kg += kept * bucket.width_m * dx *
-                   (soil.top.density_kg_m3 * split.top_m + soil.lower.density_kg_m3 * split.lower_m);
+  state.mass_kg +=
+      kept * bucket.width_m * dx * (soil.top.density_kg_m3 * split.top_m + soil.lower.density_kg_m3 * split.lower_m);
 }
 
 ResistanceFrame resistance_frame(const PlaneVector& digging_direction) {
@@ -56,20 +55,19 @@ ResistanceFrame resistance_frame(const PlaneVector& digging_direction) {
 }
 
 SoilReaction soil_reaction(const SoilProfile& soil, const BucketCapacity& bucket, double gravity_m_s2,
-                           const SoilCutState& state, const PlaneVector& tip_m,
-                           const PlaneVector& digging_direction) {
+                           const SoilCutState& state, const PlaneVector& tip_m, const PlaneVector& digging_direction) {
   SoilReaction r;
   r.depth_m = cut_depth_m(soil, tip_m);
   if (!(r.depth_m > 0.0)) return r;  // no contact, no force (the soil in the bucket is its mass)
   const LayerSplit split = split_by_layer(soil, r.depth_m);
   const SoilLayer& at_tip = split.lower_m > 0.0 ? soil.lower : soil.top;
   const double b = bucket.width_m;
-  const double cutting = b * (soil.top.cutting_resistance_N_m2 * split.top_m +
-                              soil.lower.cutting_resistance_N_m2 * split.lower_m);
+  const double cutting =
+      b * (soil.top.cutting_resistance_N_m2 * split.top_m + soil.lower.cutting_resistance_N_m2 * split.lower_m);
   const double friction = at_tip.friction_coefficient * gravity_m_s2 * state.mass_kg;
-  const double filling = (1.0 + state.volume_m3 / bucket.volume_m3) * b * state.dragged_m *
-                         (soil.top.filling_resistance_N_m3 * split.top_m +
-                          soil.lower.filling_resistance_N_m3 * split.lower_m);
+  const double filling =
+      (1.0 + state.volume_m3 / bucket.volume_m3) * b * state.dragged_m *
+      (soil.top.filling_resistance_N_m3 * split.top_m + soil.lower.filling_resistance_N_m3 * split.lower_m);
   r.load_N = cutting + friction + filling;
   r.tangential_N = r.load_N * std::cos(soil.force_angle_rad);
   r.normal_N = -r.load_N * std::sin(soil.force_angle_rad);

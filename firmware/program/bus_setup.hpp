@@ -19,6 +19,7 @@ class BusUnavailable : public std::runtime_error {
 };
 
 /// Opens `iface` listening to `blocks`. Throws BusUnavailable with the backend's message.
-std::unique_ptr<hal::can::SocketCanBus> open_bus(const std::string& iface, std::span<const hal::link::IdBlock> blocks);
+[[nodiscard]] std::unique_ptr<hal::can::SocketCanBus> open_bus(const std::string& iface,
+                                                               std::span<const hal::link::IdBlock> blocks);
 
 }  // namespace excavator::program

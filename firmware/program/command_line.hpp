@@ -21,12 +21,12 @@ class CommandLine {
   /// `with_value`: options that take a value; `flags`: options that do not.
   CommandLine(int argc, char** argv, const std::set<std::string>& with_value, const std::set<std::string>& flags);
 
-  bool flag(const std::string& name) const { return flags_.count(name) != 0; }
-  std::optional<std::string> value(const std::string& name) const;
-  std::string value_or(const std::string& name, const std::string& fallback) const;
+  [[nodiscard]] bool flag(const std::string& name) const { return flags_.count(name) != 0; }
+  [[nodiscard]] std::optional<std::string> value(const std::string& name) const;
+  [[nodiscard]] std::string value_or(const std::string& name, const std::string& fallback) const;
   /// The value parsed as a finite double; UsageError naming the option otherwise.
-  std::optional<double> number(const std::string& name) const;
-  const std::vector<std::string>& positional() const { return positional_; }
+  [[nodiscard]] std::optional<double> number(const std::string& name) const;
+  [[nodiscard]] const std::vector<std::string>& positional() const { return positional_; }
 
  private:
   std::set<std::string> flags_;

@@ -19,9 +19,9 @@ void write_controller_log(const std::filesystem::path& file, std::span<const app
   CsvWriter w(file);
   w.header(kControllerHeader);
   for (const app::ControllerSampleRecord& r : records) {
-    for (const double v : {static_cast<double>(r.task_sample), static_cast<double>(r.plan_sample),
-                           static_cast<double>(r.tick), static_cast<double>(r.source_tick),
-                           static_cast<double>(r.time_ns), static_cast<double>(r.state)}) {
+    for (const double v :
+         {static_cast<double>(r.task_sample), static_cast<double>(r.plan_sample), static_cast<double>(r.tick),
+          static_cast<double>(r.source_tick), static_cast<double>(r.time_ns), static_cast<double>(r.state)}) {
       w.value(v);
     }
     for (int i = 0; i < 3; ++i) w.value(r.measured.theta_rad(i));

@@ -11,6 +11,6 @@
 namespace excavator::program {
 
 void write_controller_log(const std::filesystem::path& file, std::span<const app::ControllerSampleRecord> records);
-std::vector<app::ControllerSampleRecord> read_controller_log(const std::filesystem::path& file);
+[[nodiscard]] std::vector<app::ControllerSampleRecord> read_controller_log(const std::filesystem::path& file);
 
 }  // namespace excavator::program

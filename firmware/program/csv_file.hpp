@@ -28,6 +28,6 @@ class CsvWriter {
 
 /// Every data row of `file` (after its header) as numbers; each row must have `columns` cells,
 /// each a number (strtod), else the error names the file, the line and the cell.
-std::vector<std::vector<double>> read_csv(const std::filesystem::path& file, std::size_t columns);
+[[nodiscard]] std::vector<std::vector<double>> read_csv(const std::filesystem::path& file, std::size_t columns);
 
 }  // namespace excavator::program

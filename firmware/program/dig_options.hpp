@@ -11,21 +11,21 @@
 namespace excavator::program {
 
 /// --scenario homogeneous|bilayered|free (default homogeneous); UsageError otherwise.
-config::Scenario scenario_option(const CommandLine& cli);
+[[nodiscard]] config::Scenario scenario_option(const CommandLine& cli);
 /// --config FILE, if given.
-std::optional<std::filesystem::path> config_option(const CommandLine& cli);
+[[nodiscard]] std::optional<std::filesystem::path> config_option(const CommandLine& cli);
 
 /// The options of the two bus programs.
 struct BusProgramOptions {
-  std::string mode;   ///< "realtime" or "lockstep"
+  std::string mode;  ///< "realtime" or "lockstep"
   config::Scenario scenario = config::Scenario::homogeneous;
   std::optional<std::filesystem::path> config_file;
   std::string iface;  ///< --can, default vcan0
   int fifo_priority = 0;
 };
-BusProgramOptions bus_program_options(const CommandLine& cli);
+[[nodiscard]] BusProgramOptions bus_program_options(const CommandLine& cli);
 
 /// --mode realtime|lockstep (default realtime); UsageError otherwise.
-std::string mode_option(const CommandLine& cli);
+[[nodiscard]] std::string mode_option(const CommandLine& cli);
 
 }  // namespace excavator::program

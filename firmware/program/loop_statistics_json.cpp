@@ -1,18 +1,29 @@
 #include "firmware/program/loop_statistics_json.hpp"
 
-#include "firmware/program/json_writer.hpp"
-
 namespace excavator::program {
 
-std::string loop_statistics_json(const app::LoopStatistics& s) {
-  const auto histogram = [](const app::LatencyHistogram& h) {
-    return "{\"p50\": " + json_number(h.percentile(0.50)) + ", \"p99\": " + json_number(h.percentile(0.99)) +
-           ", \"max\": " + json_number(h.max_us()) + "}";
-  };
-  return "{\"ticks\": " + std::to_string(s.ticks) + ", \"wakeup_latency_us\": " + histogram(s.wakeup_latency_us) +
-         ", \"compute_us\": " + histogram(s.compute_us) +
-         ", \"subinterval_overruns\": " + std::to_string(s.subinterval_overruns) +
-         ", \"sample_deadline_misses\": " + std::to_string(s.sample_deadline_misses) + "}";
+namespace {
+
+void write_histogram(JsonWriter& json, const app::LatencyHistogram& histogram) {
+  json.begin_object();
+  json.key("p50").number(histogram.percentile(0.50));
+  json.key("p99").number(histogram.percentile(0.99));
+  json.key("max").number(histogram.max_us());
+  json.end_object();
+}
+
+}  // namespace
+
+void write_loop_statistics(JsonWriter& json, const app::LoopStatistics& stats) {
+  json.begin_object();
+  json.key("ticks").integer(stats.ticks);
+  json.key("wakeup_latency_us");
+  write_histogram(json, stats.wakeup_latency_us);
+  json.key("compute_us");
+  write_histogram(json, stats.compute_us);
+  json.key("subinterval_overruns").integer(stats.subinterval_overruns);
+  json.key("sample_deadline_misses").integer(stats.sample_deadline_misses);
+  json.end_object();
 }
 
 }  // namespace excavator::program

@@ -4,8 +4,8 @@
 #include <iostream>
 
 #include "firmware/config/config_file.hpp"
-#include "firmware/program/bus_setup.hpp"
 #include "firmware/program/build_version.hpp"
+#include "firmware/program/bus_setup.hpp"
 #include "firmware/program/stroke_plan.hpp"
 
 namespace excavator::program {

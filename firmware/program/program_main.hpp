@@ -29,10 +29,11 @@ struct ProgramInfo {
 };
 
 /// "NAME VERSION (git REVISION)": the project version and the revision it was built from.
-std::string version_line(const char* program_name);
+[[nodiscard]] std::string version_line(const char* program_name);
 
 /// Parses the command line, answers --help and --version, runs `body`, and turns what it
 /// throws into a message on stderr ("NAME: …") and the exit codes above. Returns body's code.
-int run_program(const ProgramInfo& info, int argc, char** argv, const std::function<int(const CommandLine&)>& body);
+[[nodiscard]] int run_program(const ProgramInfo& info, int argc, char** argv,
+                              const std::function<int(const CommandLine&)>& body);
 
 }  // namespace excavator::program

@@ -18,7 +18,7 @@ class SetupError : public std::runtime_error {
 
 /// The stroke of `scenario` planned on the nominal model. Throws SetupError naming the failed
 /// sample, the joint and the keys to check.
-std::unique_ptr<control::DesiredTrajectory> plan_stroke(const config::DigConfiguration& config,
-                                                        config::Scenario scenario);
+[[nodiscard]] std::unique_ptr<control::DesiredTrajectory> plan_stroke(const config::DigConfiguration& config,
+                                                                      config::Scenario scenario);
 
 }  // namespace excavator::program

@@ -1,7 +1,6 @@
-// hal/can/bus_health.hpp: the counters every bus backend keeps, cheap enough to read each tick
-// (PX4-style perf counters). Nothing a backend loses or refuses goes uncounted.
 #pragma once
-
+/// The counters every bus backend keeps, cheap enough to read each tick
+/// (PX4-style perf counters). Nothing a backend loses or refuses goes uncounted.
 #include <cstdint>
 
 #include "hal/can/error_frame.hpp"
@@ -33,7 +32,7 @@ struct BusHealth {
   /// Frames lost because this receiver's queue was full. SocketCanBus learns of the kernel's
   /// drops with the next frame queued after them (SO_RXQ_OVFL), so the count can lag.
   std::uint64_t rx_overflows = 0;
-  std::uint64_t receive_errors = 0;   ///< receive() calls that failed (not "empty")
+  std::uint64_t receive_errors = 0;  ///< receive() calls that failed (not "empty")
   /// Frames that reached the receiver but are not ours to deliver: extended, remote or CAN FD
   /// frames, identifiers outside the filter. Zero while the kernel filters (SocketCanBus with
   /// more than 512 accepted identifiers filters in user space and counts the rest here).

@@ -1,16 +1,15 @@
-// hal/can/can_bus.hpp: the bus as the firmware and the plant simulator see it.
-//
-// Two calls carry the traffic: send() puts one frame out without waiting, receive() hands out
-// one queued frame without waiting and is called until it reports `empty` on every tick (the
-// issue: "non-blocking reads drained each tick"). Which identifiers arrive is fixed when the
-// backend is built (IdFilter). Backends: SocketCanBus (hal/can/linux/socket_can_bus.hpp) and
-// VirtualBusEndpoint (hal/can/virtual_bus.hpp); FaultInjectingBus wraps either for tests.
-//
-// Contract of every backend: send() and receive() allocate nothing, never block and never
-// throw; every frame refused or lost is counted in health(). One thread uses a bus object at a
-// time unless the backend says otherwise.
 #pragma once
-
+/// The bus as the firmware and the plant simulator see it.
+///
+/// Two calls carry the traffic: send() puts one frame out without waiting, receive() hands out
+/// one queued frame without waiting and is called until it reports `empty` on every tick
+/// (non-blocking reads, drained each tick). Which identifiers arrive is fixed when the
+/// backend is built (IdFilter). Backends: SocketCanBus (hal/can/linux/socket_can_bus.hpp) and
+/// VirtualBusEndpoint (hal/can/virtual_bus.hpp); FaultInjectingBus wraps either for tests.
+///
+/// Contract of every backend: send() and receive() allocate nothing, never block and never
+/// throw; every frame refused or lost is counted in health(). One thread uses a bus object at a
+/// time unless the backend says otherwise.
 #include <cstddef>
 #include <cstdint>
 #include <span>

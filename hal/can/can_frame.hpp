@@ -31,9 +31,7 @@ struct CanFrame {
   std::int64_t timestamp_ns = 0;
 
   /// True when id and dlc are in range, i.e. the frame can go on the bus.
-  [[nodiscard]] constexpr bool is_valid() const noexcept {
-    return id <= kMaxStandardId && dlc <= kMaxDataLength;
-  }
+  [[nodiscard]] constexpr bool is_valid() const noexcept { return id <= kMaxStandardId && dlc <= kMaxDataLength; }
 
   /// The `dlc` bytes that go on the wire (an out-of-range dlc is clamped to 8 so that the
   /// span stays in bounds).

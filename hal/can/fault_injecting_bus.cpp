@@ -9,8 +9,7 @@ bool FaultInjectingBus::Corruption::apply(CanFrame& frame) noexcept {
   return true;
 }
 
-void FaultInjectingBus::corrupt_next_sent(std::size_t byte_index, std::uint8_t xor_mask,
-                                          std::uint32_t count) noexcept {
+void FaultInjectingBus::corrupt_next_sent(std::size_t byte_index, std::uint8_t xor_mask, std::uint32_t count) noexcept {
   sent_corruption_ = Corruption{byte_index, xor_mask, count};
 }
 

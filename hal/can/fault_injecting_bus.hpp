@@ -1,11 +1,10 @@
-// hal/can/fault_injecting_bus.hpp: a CanBus decorator that loses, corrupts or refuses frames
-// on command, so tests can prove how the firmware and the plant react to a bad bus (a missing
-// sensor frame, a wrong CRC, a full transmit queue) over either backend.
-//
-// Faults are armed by count and used up by the frames that pass: "drop the next 3 frames sent".
-// Not synchronised: arm faults from the thread that uses the bus. No allocation.
 #pragma once
-
+/// A CanBus decorator that loses, corrupts or refuses frames
+/// on command, so tests can prove how the firmware and the plant react to a bad bus (a missing
+/// sensor frame, a wrong CRC, a full transmit queue) over either backend.
+///
+/// Faults are armed by count and used up by the frames that pass: "drop the next 3 frames sent".
+/// Not synchronised: arm faults from the thread that uses the bus. No allocation.
 #include <cstddef>
 #include <cstdint>
 

@@ -1,8 +1,7 @@
-// hal/can/frame_ring.hpp: a first-in first-out queue of frames with a capacity fixed when it
-// is built. The storage is allocated once, in the constructor; push and pop never allocate.
-// Not synchronised: the owner (VirtualBus) holds its lock around every call.
 #pragma once
-
+/// A first-in first-out queue of frames with a capacity fixed when it
+/// is built. The storage is allocated once, in the constructor; push and pop never allocate.
+/// Not synchronised: the owner (VirtualBus) holds its lock around every call.
 #include <cstddef>
 #include <memory>
 

@@ -1,10 +1,9 @@
-// hal/can/id_filter.hpp: which 11-bit identifiers a bus endpoint accepts.
-//
-// A receiver names the identifiers it expects (the issue: "CAN_RAW_FILTER to the IDs it
-// expects"); everything else never reaches it. One bit per possible identifier (2048 bits,
-// 256 bytes, no heap) makes the test O(1) on the receive path and the filter a plain value.
 #pragma once
-
+/// Which 11-bit identifiers a bus endpoint accepts.
+///
+/// A receiver names the identifiers it expects (on SocketCAN, a CAN_RAW_FILTER of exactly
+/// those); everything else never reaches it. One bit per possible identifier (2048 bits,
+/// 256 bytes, no heap) makes the test O(1) on the receive path and the filter a plain value.
 #include <bitset>
 #include <cstddef>
 #include <cstdint>

@@ -1,10 +1,9 @@
-// hal/can/result.hpp: the value of an operation that can fail, or the reason why it failed.
-//
-// C++20 has no std::expected, and the bus layer returns status codes rather than throwing
-// (the loop contract of ros2_control). Result<T, E> is the small subset of std::expected we
-// need: it holds either a T or an E, in place (no heap of its own), and says which.
 #pragma once
-
+/// The value of an operation that can fail, or the reason why it failed.
+///
+/// C++20 has no std::expected, and the bus layer returns status codes rather than throwing
+/// (the loop contract of ros2_control). Result<T, E> is the small subset of std::expected we
+/// need: it holds either a T or an E, in place (no heap of its own), and says which.
 #include <cstdlib>
 #include <type_traits>
 #include <utility>
@@ -28,8 +27,7 @@ class [[nodiscard]] Result {
  public:
   Result(T value) : storage_(std::in_place_index<0>, std::move(value)) {}  // NOLINT: implicit on purpose
   template <typename F>
-    requires std::is_constructible_v<E, F&&>
-  Result(Failure<F> failure)  // NOLINT: implicit on purpose
+  requires std::is_constructible_v<E, F&&> Result(Failure<F> failure)  // NOLINT: implicit on purpose
       : storage_(std::in_place_index<1>, std::move(failure.error)) {}
 
   [[nodiscard]] bool has_value() const noexcept { return storage_.index() == 0; }

@@ -67,8 +67,7 @@ void VirtualBus::deliver_locked(const VirtualBusEndpoint& sender, const CanFrame
   if (delivered) frame_delivered_.notify_all();
 }
 
-VirtualBusEndpoint::VirtualBusEndpoint(VirtualBus& bus, const IdFilter& filter,
-                                       std::size_t receive_capacity_frames)
+VirtualBusEndpoint::VirtualBusEndpoint(VirtualBus& bus, const IdFilter& filter, std::size_t receive_capacity_frames)
     : bus_(bus), filter_(filter), queue_(receive_capacity_frames) {
   bus_.attach(*this);
 }
@@ -106,9 +105,8 @@ WaitStatus VirtualBusEndpoint::wait_readable(std::int64_t timeout_ns) noexcept {
     bus_.frame_delivered_.wait(lock, readable);
     return WaitStatus::readable;
   }
-  return bus_.frame_delivered_.wait_for(lock, std::chrono::nanoseconds(timeout_ns), readable)
-             ? WaitStatus::readable
-             : WaitStatus::timeout;
+  return bus_.frame_delivered_.wait_for(lock, std::chrono::nanoseconds(timeout_ns), readable) ? WaitStatus::readable
+                                                                                              : WaitStatus::timeout;
 }
 
 BusHealth VirtualBusEndpoint::health() const noexcept {

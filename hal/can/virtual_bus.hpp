@@ -1,20 +1,19 @@
-// hal/can/virtual_bus.hpp: an in-process CAN bus for unit tests and the in-process lockstep.
-//
-// A VirtualBus is the wire; each VirtualBusEndpoint attached to it is one node with its own
-// CanBus interface, acceptance filter and receive queue. A frame sent by one endpoint is
-// delivered, in the same call, to every other endpoint whose filter accepts it (never back to
-// the sender, like SocketCAN without CAN_RAW_RECV_OWN_MSGS), stamped with the bus's virtual
-// clock, so a run is deterministic: the same sends at the same virtual times give the same
-// frames with the same timestamps. A receiver whose queue is full loses the frame and counts it
-// (rx_overflows); the sender still sees `ok`, as on a real bus, where a full receiver does not
-// stop the transmission.
-//
-// Thread safety: all endpoints of one bus share the bus's lock, so endpoints may be used from
-// different threads (a plant thread and a controller thread), and wait_readable() really waits.
-// Memory: each endpoint allocates its queue once, when it is built; send, receive and
-// wait_readable never allocate.
 #pragma once
-
+/// An in-process CAN bus for unit tests and the in-process lockstep.
+///
+/// A VirtualBus is the wire; each VirtualBusEndpoint attached to it is one node with its own
+/// CanBus interface, acceptance filter and receive queue. A frame sent by one endpoint is
+/// delivered, in the same call, to every other endpoint whose filter accepts it (never back to
+/// the sender, like SocketCAN without CAN_RAW_RECV_OWN_MSGS), stamped with the bus's virtual
+/// clock, so a run is deterministic: the same sends at the same virtual times give the same
+/// frames with the same timestamps. A receiver whose queue is full loses the frame and counts it
+/// (rx_overflows); the sender still sees `ok`, as on a real bus, where a full receiver does not
+/// stop the transmission.
+///
+/// Thread safety: all endpoints of one bus share the bus's lock, so endpoints may be used from
+/// different threads (a plant thread and a controller thread), and wait_readable() really waits.
+/// Memory: each endpoint allocates its queue once, when it is built; send, receive and
+/// wait_readable never allocate.
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>

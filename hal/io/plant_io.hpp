@@ -16,7 +16,7 @@ struct PlantInputs {
   bool command_received = false;
   CylinderForces command_N = CylinderForces::Zero();  ///< the latest accepted command
   int syncs_received = 0;
-  std::uint32_t last_sync_tick = 0;                   ///< the latest SYNC's tick
+  std::uint32_t last_sync_tick = 0;  ///< the latest SYNC's tick
   bool controller_status_seen = false;
   ControllerState controller_state = ControllerState::boot;
   std::uint32_t rejected_frames = 0;  ///< since start, saturating

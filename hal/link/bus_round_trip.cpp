@@ -21,7 +21,8 @@ bool through_codec(const Message& in, Message& out) {
 
 bool round_trip_sensors(const hal::io::SensorReading& sensors, hal::io::SensorReading& out) {
   SensorMessages m = to_messages(sensors);
-  if (!through_codec(m.boom_arm, m.boom_arm) || !through_codec(m.bucket, m.bucket) || !through_codec(m.force, m.force)) {
+  if (!through_codec(m.boom_arm, m.boom_arm) || !through_codec(m.bucket, m.bucket) ||
+      !through_codec(m.force, m.force)) {
     return false;
   }
   out.theta_rad << m.boom_arm.theta2_rad, m.boom_arm.theta3_rad, m.bucket.theta4_rad;
@@ -30,7 +31,7 @@ bool round_trip_sensors(const hal::io::SensorReading& sensors, hal::io::SensorRe
   return true;
 }
 
-bool round_trip_command(const excavator::model::CylinderForces& command_N, excavator::model::CylinderForces& out_N) {
+bool round_trip_command(const io::CylinderForces& command_N, io::CylinderForces& out_N) {
   protocol::CylinderCommand msg = to_message(command_N);
   if (!through_codec(msg, msg)) return false;
   out_N = from_message(msg);

@@ -7,12 +7,12 @@
 ///
 /// A value the DBC cannot carry is handled as on the bus: the frame would not be sent, so the
 /// round trip reports failure (false) and leaves the output unchanged.
-#include "firmware/control/dig_task.hpp"
-#include "plant_sim/excavator_plant.hpp"
+#include "hal/io/joint_space.hpp"
+#include "hal/io/sensor_reading.hpp"
 
 namespace hal::link {
 
-bool round_trip_sensors(const hal::io::SensorReading& sensors, hal::io::SensorReading& out);
-bool round_trip_command(const excavator::model::CylinderForces& command_N, excavator::model::CylinderForces& out_N);
+bool round_trip_sensors(const io::SensorReading& sensors, io::SensorReading& out);
+bool round_trip_command(const io::CylinderForces& command_N, io::CylinderForces& out_N);
 
 }  // namespace hal::link

@@ -111,9 +111,8 @@ void ControllerLink::drain() {
   pending_.bus_off = bus_.health().bus_off;
 }
 
-hal::io::SensorSetStatus ControllerLink::read_next_sensor_set(hal::io::SensorSnapshot& out,
-                                                                     std::int64_t deadline_ns,
-                                                                     std::uint64_t subinterval) {
+hal::io::SensorSetStatus ControllerLink::read_next_sensor_set(hal::io::SensorSnapshot& out, std::int64_t deadline_ns,
+                                                              std::uint64_t subinterval) {
   using hal::io::SensorSetStatus;
   const auto wanted = static_cast<std::uint8_t>(subinterval & protocol::kE2eCounterMask);
   SensorSetStatus status = SensorSetStatus::timeout;
@@ -142,7 +141,7 @@ hal::io::SensorSetStatus ControllerLink::read_next_sensor_set(hal::io::SensorSna
     const std::int64_t remaining = deadline_ns - clock_.now_ns();
     if (remaining <= 0) break;
     const can::WaitStatus w = bus_.wait_readable(remaining);
-    if (w == can::WaitStatus::timeout) continue;  // one last look, then the deadline ends it
+    if (w == can::WaitStatus::timeout) continue;         // one last look, then the deadline ends it
     if (w != can::WaitStatus::readable) clock_.yield();  // a backend that cannot wait is polled
   }
   pending_.bus_off = bus_.health().bus_off;
@@ -174,7 +173,7 @@ void ControllerLink::hand_over(hal::io::SensorSnapshot& out) {
   pending_.last_rejection = FaultCode::none;
 }
 
-void ControllerLink::send_command(const excavator::model::CylinderForces& command_N) {
+void ControllerLink::send_command(const io::CylinderForces& command_N) {
   send_message(bus_, to_message(command_N), command_counter_, sends_);
 }
 

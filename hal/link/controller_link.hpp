@@ -12,16 +12,15 @@
 /// No allocation after construction.
 #include <cstdint>
 
+#include "hal/can/can_bus.hpp"
 #include "hal/io/controller_io.hpp"
 #include "hal/io/loop_clock.hpp"
-#include "hal/can/can_bus.hpp"
-#include "hal/protocol/excavator_messages.hpp"
-#include "hal/protocol/message_receiver.hpp"
 #include "hal/link/frame_packing.hpp"
 #include "hal/link/receive_verdict.hpp"
+#include "hal/protocol/excavator_messages.hpp"
+#include "hal/protocol/message_receiver.hpp"
 
 namespace hal::link {
-
 
 class ControllerLink final : public hal::io::ControllerIo {
  public:
@@ -29,8 +28,8 @@ class ControllerLink final : public hal::io::ControllerIo {
 
   void read_sensors(hal::io::SensorSnapshot& out) override;
   hal::io::SensorSetStatus read_next_sensor_set(hal::io::SensorSnapshot& out, std::int64_t deadline_ns,
-                                                       std::uint64_t subinterval) override;
-  void send_command(const excavator::model::CylinderForces& command_N) override;
+                                                std::uint64_t subinterval) override;
+  void send_command(const io::CylinderForces& command_N) override;
   void send_syncs(std::uint32_t first_tick, std::uint32_t last_tick) override;
   void send_status(const hal::io::ControllerStatusReport& status) override;
 

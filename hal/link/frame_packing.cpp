@@ -12,7 +12,7 @@ SensorMessages to_messages(const hal::io::SensorReading& sensors) {
   return m;
 }
 
-protocol::CylinderCommand to_message(const excavator::model::CylinderForces& command_N) {
+protocol::CylinderCommand to_message(const io::CylinderForces& command_N) {
   protocol::CylinderCommand msg;
   msg.boom_force_setpoint_N = command_N(0);
   msg.arm_force_setpoint_N = command_N(1);
@@ -20,7 +20,7 @@ protocol::CylinderCommand to_message(const excavator::model::CylinderForces& com
   return msg;
 }
 
-excavator::model::CylinderForces from_message(const protocol::CylinderCommand& msg) {
+io::CylinderForces from_message(const protocol::CylinderCommand& msg) {
   return {msg.boom_force_setpoint_N, msg.arm_force_setpoint_N, msg.bucket_force_setpoint_N};
 }
 

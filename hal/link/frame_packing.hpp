@@ -5,10 +5,11 @@
 /// and the generated message structs.
 #include <cstdint>
 
-#include "hal/io/node_state.hpp"
 #include "hal/can/can_bus.hpp"
+#include "hal/io/joint_space.hpp"
+#include "hal/io/node_state.hpp"
+#include "hal/io/sensor_reading.hpp"
 #include "hal/protocol/excavator_messages.hpp"
-#include "plant_sim/excavator_plant.hpp"
 
 namespace hal::link {
 
@@ -51,8 +52,8 @@ struct SensorMessages {
   protocol::BucketForce force;
 };
 SensorMessages to_messages(const hal::io::SensorReading& sensors);
-protocol::CylinderCommand to_message(const excavator::model::CylinderForces& command_N);
-excavator::model::CylinderForces from_message(const protocol::CylinderCommand& msg);
+protocol::CylinderCommand to_message(const io::CylinderForces& command_N);
+io::CylinderForces from_message(const protocol::CylinderCommand& msg);
 
 /// A status frame's saturating 16- and 8-bit counters.
 std::uint16_t saturate_u16(std::uint64_t value);

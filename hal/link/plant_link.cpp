@@ -46,9 +46,7 @@ void PlantLink::accept(const can::CanFrame& frame, hal::io::PlantInputs& out) {
       }
       break;
     }
-    default:
-      count(rejections_.foreign_id);
-      break;
+    default: count(rejections_.foreign_id); break;
   }
   if (verdict != FaultCode::none) out.last_rejection = verdict;
 }
@@ -107,7 +105,6 @@ void PlantLink::flush() {
   sends_.bus_refused += queued_ - sent;
   queued_ = 0;
 }
-
 
 void PlantLink::send_status(const hal::io::PlantStatusReport& status) {
   flush();  // keeps the order: sensors queued before this status go out before it

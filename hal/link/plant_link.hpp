@@ -5,13 +5,13 @@
 /// same encode policy. No allocation after construction.
 #include <cstdint>
 
-#include "hal/io/loop_clock.hpp"
 #include "hal/can/can_bus.hpp"
+#include "hal/io/loop_clock.hpp"
+#include "hal/io/plant_io.hpp"
 #include "hal/link/frame_packing.hpp"
 #include "hal/link/receive_verdict.hpp"
 #include "hal/protocol/excavator_messages.hpp"
 #include "hal/protocol/message_receiver.hpp"
-#include "hal/io/plant_io.hpp"
 
 namespace hal::link {
 

@@ -1,9 +1,8 @@
 #include "hal/os/monotonic_clock.hpp"
 
-#include <sched.h>
-
 #include <cerrno>
 #include <ctime>
+#include <sched.h>
 
 namespace hal::os {
 

@@ -1,13 +1,12 @@
 #include "hal/os/periodic_timer.hpp"
 
-#include <sys/timerfd.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <cstring>
 #include <ctime>
 #include <stdexcept>
 #include <string>
+#include <sys/timerfd.h>
+#include <unistd.h>
 
 #include "hal/os/monotonic_clock.hpp"
 

@@ -1,10 +1,9 @@
 #include "hal/os/realtime_process.hpp"
 
-#include <sched.h>
-#include <sys/mman.h>
-
 #include <cerrno>
 #include <cstring>
+#include <sched.h>
+#include <sys/mman.h>
 
 namespace hal::os {
 
@@ -13,8 +12,8 @@ RealtimeSetupReport prepare_realtime_process(int fifo_priority) {
   if (mlockall(MCL_CURRENT | MCL_FUTURE) == 0) {
     report.memory_locked = true;
   } else {
-    report.warnings += std::string("mlockall failed (") + std::strerror(errno) +
-                       "): pages may be swapped out and stall the loop\n";
+    report.warnings +=
+        std::string("mlockall failed (") + std::strerror(errno) + "): pages may be swapped out and stall the loop\n";
   }
   if (fifo_priority > 0) {
     sched_param param{};

@@ -30,9 +30,11 @@ add_library(excavator_protocol STATIC
   e2e_receiver.cpp
   excavator_messages_invariants.cpp
   "${generated_header}")
+# BUILD_INTERFACE: installed, the headers (generated one included) are found where
+# cmake/ExcavatorInstall.cmake puts them.
 target_include_directories(excavator_protocol PUBLIC
-  "${PROJECT_SOURCE_DIR}"
-  "${generated_include_dir}")
+  "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>"
+  "$<BUILD_INTERFACE:${generated_include_dir}>")
 target_compile_features(excavator_protocol PUBLIC cxx_std_20)
 excavator_target_defaults(excavator_protocol)
 

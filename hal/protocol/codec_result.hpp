@@ -1,10 +1,9 @@
-// hal/protocol/codec_result.hpp: what a generated pack()/unpack() hands back.
-//
-// The generated codec (hal/protocol/excavator_messages.hpp, built from hal/excavator.dbc) returns
-// these types; they are hand-written here once so that generic code (the HAL, tools, tests) can
-// use them without knowing the DBC. Plain aggregates: no allocation, nothing that throws.
 #pragma once
-
+/// What a generated pack()/unpack() hands back.
+///
+/// The generated codec (hal/protocol/excavator_messages.hpp, built from hal/excavator.dbc) returns
+/// these types; they are hand-written here once so that generic code (the HAL, tools, tests) can
+/// use them without knowing the DBC. Plain aggregates: no allocation, nothing that throws.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -34,16 +33,11 @@ enum class CodecStatus : std::uint8_t {
 /// Short stable name ("ok", "saturated", ...), for logs and summaries. O(1).
 [[nodiscard]] constexpr std::string_view to_string(CodecStatus status) noexcept {
   switch (status) {
-    case CodecStatus::ok:
-      return "ok";
-    case CodecStatus::saturated:
-      return "saturated";
-    case CodecStatus::invalid:
-      return "invalid";
-    case CodecStatus::out_of_range:
-      return "out_of_range";
-    case CodecStatus::wrong_length:
-      return "wrong_length";
+    case CodecStatus::ok: return "ok";
+    case CodecStatus::saturated: return "saturated";
+    case CodecStatus::invalid: return "invalid";
+    case CodecStatus::out_of_range: return "out_of_range";
+    case CodecStatus::wrong_length: return "wrong_length";
   }
   return "unknown";
 }
@@ -99,9 +93,7 @@ struct PackedFrame {
   CodecResult result{};
 
   /// The `dlc` bytes to put on the bus. O(1).
-  [[nodiscard]] std::span<const std::uint8_t> payload() const noexcept {
-    return {data.data(), dlc};
-  }
+  [[nodiscard]] std::span<const std::uint8_t> payload() const noexcept { return {data.data(), dlc}; }
 };
 
 /// What a generated unpack<Message>() hands back.

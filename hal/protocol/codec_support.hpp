@@ -1,17 +1,16 @@
-// hal/protocol/codec_support.hpp: the arithmetic that every generated codec shares.
-//
-// The DBC generator (hal/codegen/dbc_codegen.py) emits only constants and calls to the
-// functions below (the result types are in codec_result.hpp): all logic that can go wrong
-// (rounding, clamping, sign extension, byte order) lives here once, hand-written and tested.
-// Everything is constexpr or inline, allocates nothing and never throws, so it is safe on the 1 ms
-// hot path.
-//
-// Bit numbering follows the DBC: a frame is 8 bytes, bit b is bit (b % 8) of byte (b / 8).
-// Intel (little-endian, "@1") signals are fields of the little-endian 64-bit frame word;
-// Motorola (big-endian, "@0") signals are fields of the big-endian 64-bit frame word. The
-// generator turns each DBC start bit into a shift in the matching word.
 #pragma once
-
+/// The arithmetic that every generated codec shares.
+///
+/// The DBC generator (hal/codegen/dbc_codegen.py) emits only constants and calls to the
+/// functions below (the result types are in codec_result.hpp): all logic that can go wrong
+/// (rounding, clamping, sign extension, byte order) lives here once, hand-written and tested.
+/// Everything is constexpr or inline, allocates nothing and never throws, so it is safe on the 1 ms
+/// hot path.
+///
+/// Bit numbering follows the DBC: a frame is 8 bytes, bit b is bit (b % 8) of byte (b / 8).
+/// Intel (little-endian, "@1") signals are fields of the little-endian 64-bit frame word;
+/// Motorola (big-endian, "@0") signals are fields of the big-endian 64-bit frame word. The
+/// generator turns each DBC start bit into a shift in the matching word.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -34,8 +33,7 @@ struct RawEncoding {
 }
 
 /// The raw value nearest to zero within [raw_min, raw_max]: the placeholder for invalid input.
-[[nodiscard]] constexpr std::int64_t raw_nearest_zero(std::int64_t raw_min,
-                                                      std::int64_t raw_max) noexcept {
+[[nodiscard]] constexpr std::int64_t raw_nearest_zero(std::int64_t raw_min, std::int64_t raw_max) noexcept {
   if (raw_min > 0) {
     return raw_min;
   }
@@ -49,8 +47,7 @@ struct RawEncoding {
 /// zero, clamped to [raw_min, raw_max]. Clamping reports `saturated` (also for +-inf); NaN
 /// reports `invalid` and yields raw_nearest_zero(). Preconditions (guaranteed by the
 /// generator): scale > 0, raw_min <= raw_max, |raw_min|, |raw_max| < 2^53. O(1), no allocation.
-[[nodiscard]] inline RawEncoding encode_scaled(double physical, double scale, double offset,
-                                               std::int64_t raw_min,
+[[nodiscard]] inline RawEncoding encode_scaled(double physical, double scale, double offset, std::int64_t raw_min,
                                                std::int64_t raw_max) noexcept {
   if (std::isnan(physical)) {
     return {raw_nearest_zero(raw_min, raw_max), SignalStatus::invalid};
@@ -94,8 +91,7 @@ struct RawEncoding {
 
 /// Enum signal: a value listed in the DBC VAL_ table (`listed`) within [raw_min, raw_max] is
 /// written as is; anything else is `invalid` and yields raw_nearest_zero(). O(1).
-[[nodiscard]] constexpr RawEncoding encode_enum(std::int64_t value, bool listed,
-                                                std::int64_t raw_min,
+[[nodiscard]] constexpr RawEncoding encode_enum(std::int64_t value, bool listed, std::int64_t raw_min,
                                                 std::int64_t raw_max) noexcept {
   if (!listed || value < raw_min || value > raw_max) {
     return {raw_nearest_zero(raw_min, raw_max), SignalStatus::invalid};
@@ -105,14 +101,12 @@ struct RawEncoding {
 
 /// Raw -> physical: raw * scale + offset. Deterministic across targets only with
 /// -ffp-contract=off (no fused multiply-add), which the project sets. O(1).
-[[nodiscard]] constexpr double decode_scaled(std::int64_t raw, double scale,
-                                             double offset) noexcept {
+[[nodiscard]] constexpr double decode_scaled(std::int64_t raw, double scale, double offset) noexcept {
   return static_cast<double>(raw) * scale + offset;
 }
 
 /// Range check of a received raw value against the DBC limits. O(1).
-[[nodiscard]] constexpr SignalStatus check_raw(std::int64_t raw, std::int64_t raw_min,
-                                               std::int64_t raw_max) noexcept {
+[[nodiscard]] constexpr SignalStatus check_raw(std::int64_t raw, std::int64_t raw_min, std::int64_t raw_max) noexcept {
   return (raw < raw_min || raw > raw_max) ? SignalStatus::out_of_range : SignalStatus::ok;
 }
 
@@ -124,21 +118,19 @@ struct RawEncoding {
 
 /// ORs the low `length` bits of `raw` (two's complement for negative values) into `word` at
 /// `shift`. Precondition: 1 <= length, shift + length <= 64. O(1).
-[[nodiscard]] constexpr std::uint64_t insert_field(std::uint64_t word, std::int64_t raw,
-                                                   unsigned shift, unsigned length) noexcept {
+[[nodiscard]] constexpr std::uint64_t insert_field(std::uint64_t word, std::int64_t raw, unsigned shift,
+                                                   unsigned length) noexcept {
   // int64 -> uint64 is defined as modulo 2^64, so negative raw values become two's complement.
   return word | ((static_cast<std::uint64_t>(raw) & low_bit_mask(length)) << shift);
 }
 
 /// Reads an unsigned field. Precondition: shift + length <= 64, length >= 1. O(1).
-[[nodiscard]] constexpr std::uint64_t extract_unsigned(std::uint64_t word, unsigned shift,
-                                                       unsigned length) noexcept {
+[[nodiscard]] constexpr std::uint64_t extract_unsigned(std::uint64_t word, unsigned shift, unsigned length) noexcept {
   return (word >> shift) & low_bit_mask(length);
 }
 
 /// Reads a two's complement field and sign-extends it to 64 bits. Same preconditions. O(1).
-[[nodiscard]] constexpr std::int64_t extract_signed(std::uint64_t word, unsigned shift,
-                                                    unsigned length) noexcept {
+[[nodiscard]] constexpr std::int64_t extract_signed(std::uint64_t word, unsigned shift, unsigned length) noexcept {
   const std::uint64_t field = extract_unsigned(word, shift, length);
   const std::uint64_t sign_bit = std::uint64_t{1} << (length - 1U);
   // Filling the high bits and converting uint64 -> int64 is defined (modulo 2^64) in C++20;
@@ -170,8 +162,7 @@ struct RawEncoding {
 
 /// Writes all 8 frame bytes from the little-endian word `le` ORed with the big-endian word `be`
 /// (signals of the two byte orders never overlap). O(1).
-constexpr void store_frame_words(std::uint64_t le, std::uint64_t be,
-                                 std::span<std::uint8_t, 8> frame) noexcept {
+constexpr void store_frame_words(std::uint64_t le, std::uint64_t be, std::span<std::uint8_t, 8> frame) noexcept {
   for (std::size_t i = 0; i < 8U; ++i) {
     frame[i] = static_cast<std::uint8_t>(((le >> (8U * i)) | (be >> (56U - 8U * i))) & 0xFFU);
   }
@@ -188,8 +179,7 @@ template <typename Integer>
   // Both bounds are exact in double: min() is 0 or -2^digits, and the upper bound is the power
   // of two one past max() (max() itself would round up for 64-bit types).
   const double upper_exclusive = std::ldexp(1.0, std::numeric_limits<Integer>::digits);
-  if (value < static_cast<double>(std::numeric_limits<Integer>::min()) ||
-      value >= upper_exclusive) {
+  if (value < static_cast<double>(std::numeric_limits<Integer>::min()) || value >= upper_exclusive) {
     return false;
   }
   field = static_cast<Integer>(value);

@@ -28,8 +28,7 @@ constexpr std::array<std::uint8_t, 256> make_table() noexcept {
 constexpr std::array<std::uint8_t, 256> kTable = make_table();
 
 // Feeds `data` through the raw register (no init, no final XOR).
-constexpr std::uint8_t update_register(std::uint8_t reg,
-                                       std::span<const std::uint8_t> data) noexcept {
+constexpr std::uint8_t update_register(std::uint8_t reg, std::span<const std::uint8_t> data) noexcept {
   for (const std::uint8_t byte : data) {
     reg = kTable[static_cast<std::uint8_t>(reg ^ byte)];
   }
@@ -44,8 +43,7 @@ std::uint8_t crc8_sae_j1850(std::span<const std::uint8_t> data) noexcept {
   return static_cast<std::uint8_t>(update_register(kCrc8SaeJ1850Init, data) ^ kCrc8SaeJ1850XorOut);
 }
 
-std::uint8_t crc8_sae_j1850_continue(std::uint8_t previous,
-                                     std::span<const std::uint8_t> data) noexcept {
+std::uint8_t crc8_sae_j1850_continue(std::uint8_t previous, std::span<const std::uint8_t> data) noexcept {
   // Undo the previous final XOR to recover the register, continue, re-apply the XOR.
   const auto reg = static_cast<std::uint8_t>(previous ^ kCrc8SaeJ1850XorOut);
   return static_cast<std::uint8_t>(update_register(reg, data) ^ kCrc8SaeJ1850XorOut);

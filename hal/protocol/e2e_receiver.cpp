@@ -38,20 +38,13 @@ E2eReceiverConfig clamped(E2eReceiverConfig config) noexcept {
 
 std::string_view to_string(E2eStatus status) noexcept {
   switch (status) {
-    case E2eStatus::ok:
-      return "ok";
-    case E2eStatus::ok_some_lost:
-      return "ok_some_lost";
-    case E2eStatus::initial:
-      return "initial";
-    case E2eStatus::repeated:
-      return "repeated";
-    case E2eStatus::wrong_sequence:
-      return "wrong_sequence";
-    case E2eStatus::bad_crc:
-      return "bad_crc";
-    case E2eStatus::wrong_length:
-      return "wrong_length";
+    case E2eStatus::ok: return "ok";
+    case E2eStatus::ok_some_lost: return "ok_some_lost";
+    case E2eStatus::initial: return "initial";
+    case E2eStatus::repeated: return "repeated";
+    case E2eStatus::wrong_sequence: return "wrong_sequence";
+    case E2eStatus::bad_crc: return "bad_crc";
+    case E2eStatus::wrong_length: return "wrong_length";
   }
   return "unknown";
 }
@@ -61,8 +54,7 @@ std::uint32_t E2eCounters::accepted() const noexcept {
 }
 
 std::uint32_t E2eCounters::rejected() const noexcept {
-  return saturating_sum(saturating_sum(repeated, wrong_sequence),
-                        saturating_sum(bad_crc, wrong_length));
+  return saturating_sum(saturating_sum(repeated, wrong_sequence), saturating_sum(bad_crc, wrong_length));
 }
 
 E2eReceiver::E2eReceiver(const E2eReceiverConfig& config) noexcept : config_(clamped(config)) {}
@@ -79,8 +71,7 @@ void E2eReceiver::reset() noexcept {
   counter_remembered_ = false;
 }
 
-E2eStatus E2eReceiver::check(std::span<const std::uint8_t> payload,
-                             std::uint64_t now_ticks) noexcept {
+E2eStatus E2eReceiver::check(std::span<const std::uint8_t> payload, std::uint64_t now_ticks) noexcept {
   if (payload.size() != config_.dlc) {
     saturating_add(counters_.wrong_length, 1U);
     return E2eStatus::wrong_length;
@@ -108,8 +99,7 @@ E2eStatus E2eReceiver::check(std::span<const std::uint8_t> payload,
     return E2eStatus::initial;
   }
 
-  const auto delta =
-      static_cast<std::uint8_t>((counter + kE2eCounterModulo - last_counter_) & kE2eCounterMask);
+  const auto delta = static_cast<std::uint8_t>((counter + kE2eCounterModulo - last_counter_) & kE2eCounterMask);
   if (delta == 0U) {
     saturating_add(counters_.repeated, 1U);
     return E2eStatus::repeated;

@@ -1,36 +1,35 @@
-// hal/protocol/e2e_receiver.hpp: per-message receiver-side E2E check (CRC, alive counter,
-// timeout resync) with saturating outcome counters.
-//
-// One E2eReceiver per received message ID. The caller owns it (no heap); check() is O(DLC),
-// allocation-free and never throws, so it runs in the receive path of the 1 ms loop. Time is
-// whatever monotonic tick the caller passes in (microseconds, or the lockstep subinterval
-// index): the receiver never reads a clock, so lockstep runs stay deterministic.
-//
-// Decision table of check(), in order (delta = (counter - last accepted counter) mod 16):
-//   payload size != DLC                                  -> wrong_length    rejected
-//   CRC mismatch                                         -> bad_crc         rejected
-//   not synchronised (start, reset(), or timeout elapsed)-> initial         accepted, resync
-//     ... except after a timeout: the last accepted counter again -> repeated, rejected
-//   delta == 0                                           -> repeated        rejected (stale)
-//   delta == 1                                           -> ok              accepted
-//   2 <= delta <= max_delta_counter                      -> ok_some_lost    accepted, delta-1 lost
-//   delta > max_delta_counter                            -> wrong_sequence  rejected; not adopted,
-//                                                          but remembered: a next frame that
-//                                                          continues *it* (a sender that really
-//                                                          jumped) resyncs -> initial, accepted.
-//                                                          A stale replay thus costs no genuine
-//                                                          frame: the next genuine one is ok.
-// Rejections never refresh the timeout, so a sender that repeats one frame forever, or
-// whose frames all fail the CRC, times out like a silent one and stays timed out. A sender
-// whose every frame jumps the counter (wrong_sequence) gets one frame accepted per timeout
-// period, as `initial`: its data is fresh, and the caller's fault logic sees the rejections.
-//
-// Relation to AUTOSAR E2E profile 1: same checks and status names, but counter modulo 16
-// (see e2e_frame.hpp), no SyncCounter (one in-sequence frame after a wrong sequence suffices;
-// the caller's fault debouncing decides what a burst of rejections means) and an explicit
-// tick-based timeout instead of the NoNewOrRepeatedData counter.
 #pragma once
-
+/// Per-message receiver-side E2E check (CRC, alive counter,
+/// timeout resync) with saturating outcome counters.
+///
+/// One E2eReceiver per received message ID. The caller owns it (no heap); check() is O(DLC),
+/// allocation-free and never throws, so it runs in the receive path of the 1 ms loop. Time is
+/// whatever monotonic tick the caller passes in (microseconds, or the lockstep subinterval
+/// index): the receiver never reads a clock, so lockstep runs stay deterministic.
+///
+/// Decision table of check(), in order (delta = (counter - last accepted counter) mod 16):
+///   payload size != DLC                                  -> wrong_length    rejected
+///   CRC mismatch                                         -> bad_crc         rejected
+///   not synchronised (start, reset(), or timeout elapsed)-> initial         accepted, resync
+///     ... except after a timeout: the last accepted counter again -> repeated, rejected
+///   delta == 0                                           -> repeated        rejected (stale)
+///   delta == 1                                           -> ok              accepted
+///   2 <= delta <= max_delta_counter                      -> ok_some_lost    accepted, delta-1 lost
+///   delta > max_delta_counter                            -> wrong_sequence  rejected; not adopted,
+///                                                          but remembered: a next frame that
+///                                                          continues *it* (a sender that really
+///                                                          jumped) resyncs -> initial, accepted.
+///                                                          A stale replay thus costs no genuine
+///                                                          frame: the next genuine one is ok.
+/// Rejections never refresh the timeout, so a sender that repeats one frame forever, or
+/// whose frames all fail the CRC, times out like a silent one and stays timed out. A sender
+/// whose every frame jumps the counter (wrong_sequence) gets one frame accepted per timeout
+/// period, as `initial`: its data is fresh, and the caller's fault logic sees the rejections.
+///
+/// Relation to AUTOSAR E2E profile 1: same checks and status names, but counter modulo 16
+/// (see e2e_frame.hpp), no SyncCounter (one in-sequence frame after a wrong sequence suffices;
+/// the caller's fault debouncing decides what a burst of rejections means) and an explicit
+/// tick-based timeout instead of the NoNewOrRepeatedData counter.
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -51,8 +50,7 @@ enum class E2eStatus : std::uint8_t {
 
 /// True for the outcomes whose payload may be used (ok, ok_some_lost, initial).
 [[nodiscard]] constexpr bool is_accepted(E2eStatus status) noexcept {
-  return status == E2eStatus::ok || status == E2eStatus::ok_some_lost ||
-         status == E2eStatus::initial;
+  return status == E2eStatus::ok || status == E2eStatus::ok_some_lost || status == E2eStatus::initial;
 }
 
 /// Short stable name of a status ("ok", "bad_crc", ...), for logs and summaries.
@@ -95,8 +93,7 @@ struct E2eReceiverConfig {
 /// True if `config` is within the documented ranges. Use it in a static_assert; the
 /// constructor clamps out-of-range fields instead of failing.
 [[nodiscard]] constexpr bool is_valid(const E2eReceiverConfig& config) noexcept {
-  return config.dlc >= 2U && config.dlc <= 8U && config.max_delta_counter >= 1U &&
-         config.max_delta_counter <= 15U;
+  return config.dlc >= 2U && config.dlc <= 8U && config.max_delta_counter >= 1U && config.max_delta_counter <= 15U;
 }
 
 class E2eReceiver {
@@ -108,8 +105,7 @@ class E2eReceiver {
   /// counters; see the decision table at the top of this file. O(DLC); no allocation; never
   /// throws. The payload is only read; decode it (generated unpack()) only if
   /// is_accepted() holds for the returned status.
-  [[nodiscard]] E2eStatus check(std::span<const std::uint8_t> payload,
-                                std::uint64_t now_ticks) noexcept;
+  [[nodiscard]] E2eStatus check(std::span<const std::uint8_t> payload, std::uint64_t now_ticks) noexcept;
 
   /// True if no frame was accepted yet, or the last one is more than timeout_ticks old
   /// (never true after a first frame when the timeout is disabled). O(1).

@@ -47,11 +47,10 @@ constexpr bool ids_are_distinct() {
 static_assert(all_well_formed(static_cast<MessageTypes*>(nullptr)));
 static_assert(ids_are_distinct());
 static_assert(!is_known_id(0x7FFU), "0x7FF is no message of the protocol");
-static_assert(kBitRate_bit_per_s == 1'000'000U,
-              "the bus-load budget in docs/PROTOCOL.md assumes 1 Mbit/s");
+static_assert(kBitRate_bit_per_s == 1'000'000U, "the bus-load budget in docs/PROTOCOL.md assumes 1 Mbit/s");
 
 // The firmware's watchdog needs three sensor messages per subinterval and the command per
-// sample (issue 3); a DBC edit that changes these cycle times must revisit docs/PROTOCOL.md.
+// sample (docs/RUNTIME.md, faults); a DBC edit that changes these cycle times must revisit docs/PROTOCOL.md.
 static_assert(EncoderBoomArm::kCycleTime_ms == 1U && EncoderBucket::kCycleTime_ms == 1U &&
               BucketForce::kCycleTime_ms == 1U);
 static_assert(CylinderCommand::kCycleTime_ms == 10U);

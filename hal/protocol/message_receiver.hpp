@@ -1,13 +1,12 @@
-// hal/protocol/message_receiver.hpp: the whole receive path of one message ID in one call.
-//
-// MessageReceiver<Message> = an E2eReceiver configured from the generated message constants
-// (data ID, DLC) followed by the generated unpack<Message>(): length, CRC over data ID and
-// payload, alive counter, timeout, then the DBC range check of every signal. Every outcome is
-// counted. The caller owns one instance per received ID (no heap); receive() is O(DLC),
-// allocation-free and never throws. Time is whatever monotonic tick the caller passes in
-// (subinterval index, or microseconds): nothing here reads a clock.
 #pragma once
-
+/// The whole receive path of one message ID in one call.
+///
+/// MessageReceiver<Message> = an E2eReceiver configured from the generated message constants
+/// (data ID, DLC) followed by the generated unpack<Message>(): length, CRC over data ID and
+/// payload, alive counter, timeout, then the DBC range check of every signal. Every outcome is
+/// counted. The caller owns one instance per received ID (no heap); receive() is O(DLC),
+/// allocation-free and never throws. Time is whatever monotonic tick the caller passes in
+/// (subinterval index, or microseconds): nothing here reads a clock.
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
@@ -50,14 +49,12 @@ class MessageReceiver {
   /// `max_delta_counter` (1..15; 1 tolerates no lost frame) and `timeout_ticks` (0: none) as
   /// in E2eReceiverConfig. O(1).
   MessageReceiver(std::uint8_t max_delta_counter, std::uint64_t timeout_ticks) noexcept
-      : e2e_(E2eReceiverConfig{Message::kE2eDataId, Message::kDlc, max_delta_counter,
-                               timeout_ticks}) {}
+      : e2e_(E2eReceiverConfig{Message::kE2eDataId, Message::kDlc, max_delta_counter, timeout_ticks}) {}
 
   /// Checks and decodes one received payload at time `now_ticks`. O(DLC); no allocation.
   /// A frame that passes E2E but fails the range check still counts as a sign of life for the
   /// timeout (its sender is alive and counting); it is counted in out_of_range_frames().
-  [[nodiscard]] Received<Message> receive(std::span<const std::uint8_t> payload,
-                                          std::uint64_t now_ticks) noexcept {
+  [[nodiscard]] Received<Message> receive(std::span<const std::uint8_t> payload, std::uint64_t now_ticks) noexcept {
     Received<Message> received{};
     received.e2e = e2e_.check(payload, now_ticks);
     if (!is_accepted(received.e2e)) {
@@ -74,9 +71,7 @@ class MessageReceiver {
 
   /// True before the first accepted frame and when the last one is more than timeout_ticks
   /// old. Call it every tick: a silent sender produces no receive() call. O(1).
-  [[nodiscard]] bool timed_out(std::uint64_t now_ticks) const noexcept {
-    return e2e_.timed_out(now_ticks);
-  }
+  [[nodiscard]] bool timed_out(std::uint64_t now_ticks) const noexcept { return e2e_.timed_out(now_ticks); }
 
   /// Next good frame is accepted as `initial`; counters are kept. O(1).
   void reset() noexcept { e2e_.reset(); }

@@ -1,4 +1,4 @@
-# Google Benchmark programs (issue 2, section 8). They measure; they assert nothing about time.
+# Google Benchmark programs (docs/PERFORMANCE.md). They measure; they assert nothing about time.
 # The figures and the commands that produce them are in docs/PERFORMANCE.md.
 find_package(benchmark REQUIRED)
 

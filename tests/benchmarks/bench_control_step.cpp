@@ -5,10 +5,9 @@
 //
 // Inputs are those of a real stroke (recorded_dig.hpp): the cost depends on whether the tip is
 // in the soil and on the Coriolis switch, so each is timed separately, and once cycling through
-// every sample of the stroke (the mean a real dig sees). Target: ≤ 1 µs median on the 2-core
-// development machine (issue 2, section 8; docs/PERFORMANCE.md).
+// every sample of the stroke (the mean a real dig sees). The targets and the latest figures are
+// in docs/PERFORMANCE.md; tools/bench measures them (also against another revision).
 #include <benchmark/benchmark.h>
-
 #include <cstddef>
 #include <cstdint>
 
@@ -35,14 +34,11 @@ void BM_ControlStepAtSample(benchmark::State& state) {
     benchmark::ClobberMemory();  // the inputs are re-read each time, as in the loop
   }
 }
-BENCHMARK(BM_ControlStepAtSample)
-    ->ArgNames({"reduced_model", "sample"})
-    ->ArgsProduct({{0, 1}, {0, 50, 100, 150}});
+BENCHMARK(BM_ControlStepAtSample)->ArgNames({"reduced_model", "sample"})->ArgsProduct({{0, 1}, {0, 50, 100, 150}});
 
 // Every sample of the stroke in turn: the figure docs/PERFORMANCE.md compares with the target.
 void BM_ControlStepWholeDig(benchmark::State& state) {
-  const config::Scenario scenario =
-      state.range(1) != 0 ? config::Scenario::bilayered : config::Scenario::homogeneous;
+  const config::Scenario scenario = state.range(1) != 0 ? config::Scenario::bilayered : config::Scenario::homogeneous;
   const RecordedDig& dig = recorded_dig(scenario, coriolis_from_arg(state.range(0)));
   const control::DiggingController controller(dig.config.nominal, dig.settings);
   const std::size_t n = dig.measurements.size();

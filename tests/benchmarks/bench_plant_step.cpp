@@ -11,7 +11,6 @@
 // The counter `per_subinterval` divides the time by the steps taken; restoring the plant from
 // its snapshot is inside the timing and is timed alone by BM_PlantRestore (< 2 % of it).
 #include <benchmark/benchmark.h>
-
 #include <cstddef>
 #include <cstdint>
 

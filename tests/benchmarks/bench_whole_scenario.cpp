@@ -1,5 +1,5 @@
 // Wall time of a whole 2-s digging stroke in one process (N = 200 control samples, 2000 plant
-// subintervals). Target: ≤ 5 ms, i.e. ≥ 400× faster than real time (issue 2, section 8).
+// subintervals). Targets and figures: docs/PERFORMANCE.md, measured by tools/bench.
 //
 //   - RunSimulation: tools::run_simulation exactly as excavator-sim calls it, minus reading the
 //     configuration and writing files: it plans the stroke (inverse kinematics and expected soil
@@ -15,14 +15,13 @@
 // the loop's allocations); its replaced malloc costs an atomic increment and the loop does not
 // allocate, so the figures are unaffected, but that is why it is a program of its own.
 #include <benchmark/benchmark.h>
-
 #include <cstdint>
 #include <memory>
 #include <optional>
 
+#include "firmware/config/config_file.hpp"
 #include "firmware/control/dig_task.hpp"
 #include "plant_sim/excavator_plant.hpp"
-#include "firmware/config/config_file.hpp"
 #include "tools/excavator_sim/simulation.hpp"
 
 namespace excavator::bench {

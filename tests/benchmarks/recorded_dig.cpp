@@ -7,8 +7,8 @@
 #include <optional>
 #include <utility>
 
-#include "firmware/control/dig_task.hpp"
 #include "firmware/config/config_file.hpp"
+#include "firmware/control/dig_task.hpp"
 
 namespace excavator::bench {
 namespace {

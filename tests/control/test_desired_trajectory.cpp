@@ -1,13 +1,12 @@
-// The desired digging stroke (the paper's Figure 4) on the default excavator: issue #2's end
+// The desired digging stroke (the paper's Figure 4) on the default excavator: the reference end
 // points, depth and duration, the bucket cutting along its path, every joint inside its limits,
 // and the paper's first-order forward differences for the joint rates.
 #include <algorithm>
 #include <cmath>
+#include <gtest/gtest.h>
 #include <limits>
 #include <memory>
 #include <numbers>
-
-#include <gtest/gtest.h>
 
 #include "firmware/config/dig_configuration.hpp"
 #include "firmware/control/desired_trajectory.hpp"

@@ -2,12 +2,11 @@
 // with a perfect model and no error it is the primary computed torque alone; the PD term is
 // D(θ)·(−Kp·e − Kv·ė) through Γ(θ)⁻¹; and Kf acts on the joint-space load error with the sign
 // documented in digging_controller.hpp (Kf = −I cancels a force error), checked by hand.
+#include <Eigen/LU>
 #include <cmath>
+#include <gtest/gtest.h>
 #include <memory>
 #include <numbers>
-
-#include <Eigen/LU>
-#include <gtest/gtest.h>
 
 #include "firmware/config/dig_configuration.hpp"
 #include "firmware/control/digging_controller.hpp"

@@ -6,10 +6,9 @@
 // the measured figures are recorded for docs/.
 #include <algorithm>
 #include <cmath>
+#include <gtest/gtest.h>
 #include <utility>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "firmware/control/gain_design.hpp"
 #include "tests/model/record_measurement.hpp"

@@ -1,10 +1,9 @@
 // PD gain design from a transient specification (Eq. (13) as a second-order system per joint):
 // the paper's 10 % overshoot / 0.1 s settling must give ζ = 0.5912 and ωn = 67.66 rad/s.
 #include <cmath>
+#include <gtest/gtest.h>
 #include <limits>
 #include <numbers>
-
-#include <gtest/gtest.h>
 
 #include "firmware/config/dig_configuration.hpp"
 #include "firmware/control/gain_design.hpp"

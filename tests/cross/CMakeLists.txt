@@ -1,15 +1,47 @@
-# The README's ARM claim, tested: the cross presets build the programs, they start under
-# qemu-user, and the ARM excavator-sim gives the host's results (cross_determinism.py says
-# how exactly, and why). Registered only where the Debian cross compiler and qemu-user-static
-# are installed (tools/install-deps --cross).
+# The README's ARM claims, tested: the cross presets build the programs and the whole unit
+# and scenario suite, the suite passes under qemu-user, the ARM excavator-sim gives the host's
+# results (cross_determinism.py says how exactly, and why), and the fully static aarch64
+# build runs without any target C library. Registered only where the Debian cross compiler
+# and qemu-user-static are installed (tools/install-deps --cross).
 #
 # Each preset is configured and built at test time into its own sub-build of this build tree
 # (kept between runs, so later runs rebuild only what changed), from the source tree, with
 # the preset's toolchain and cache variables. aarch64 is bit-identical to the host; armhf is
-# compared within the stated tolerances. Add armhf with -DEXCAVATOR_CROSS_TEST_PRESETS="aarch64;armhf".
+# compared within the stated tolerances.
+#
+# Cost on the project's 2-core machine (docs/PERFORMANCE.md, "ARM targets"): the aarch64
+# sub-build with the suite about 13 min from scratch, the suite under qemu about 2 min; armhf
+# about the same again, which is why it is not in the default list. Add it with
+# -DEXCAVATOR_CROSS_TEST_PRESETS="aarch64;armhf".
 set(EXCAVATOR_CROSS_TEST_PRESETS "aarch64" CACHE STRING
-    "Cross presets whose build and results ctest checks (aarch64, armhf)")
+    "Cross presets whose build, test suite and results ctest checks (aarch64, armhf)")
+option(EXCAVATOR_CROSS_TEST_SUITE "Build and run the whole unit and scenario suite of each cross preset under qemu" ON)
+option(EXCAVATOR_CROSS_TEST_STATIC "Build the aarch64-static preset and run it without a target C library (a full extra build: off in the default run)" OFF)
 set(EXCAVATOR_CROSS_TEST_JOBS 2 CACHE STRING "Parallel jobs of the cross sub-builds")
+
+# The cross suite runs as `ctest --preset <preset>` would, but in the sub-build: a test
+# preset's directory is always its configure preset's binaryDir, so its filter, jobs and
+# timeout are read from CMakePresets.json (test preset "cross-base") instead of repeated here.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/CMakePresets.json")
+file(READ "${PROJECT_SOURCE_DIR}/CMakePresets.json" presets_json)
+string(JSON test_preset_count LENGTH "${presets_json}" testPresets)
+math(EXPR last_test_preset "${test_preset_count} - 1")
+set(cross_suite_args "")
+foreach(i RANGE ${last_test_preset})
+  string(JSON name GET "${presets_json}" testPresets ${i} name)
+  if(name STREQUAL "cross-base")
+    string(JSON exclude_labels GET "${presets_json}" testPresets ${i} filter exclude label)
+    string(JSON suite_jobs GET "${presets_json}" testPresets ${i} execution jobs)
+    string(JSON suite_timeout GET "${presets_json}" testPresets ${i} execution timeout)
+    set(cross_suite_args --label-exclude "${exclude_labels}" -j ${suite_jobs} --timeout ${suite_timeout}
+                         --output-on-failure)
+  endif()
+endforeach()
+if(NOT cross_suite_args)
+  message(FATAL_ERROR "CMakePresets.json has no test preset 'cross-base' (filter, jobs, timeout of the cross suites)")
+endif()
+
+set(bus_programs excavator-sim excavator-controller excavator-plant)
 
 foreach(preset IN LISTS EXCAVATOR_CROSS_TEST_PRESETS)
   if(preset STREQUAL "aarch64")
@@ -32,16 +64,23 @@ foreach(preset IN LISTS EXCAVATOR_CROSS_TEST_PRESETS)
   endif()
 
   set(sub_build "${CMAKE_BINARY_DIR}/cross-${preset}")
+  # One sub-build for the programs and the suite: with the suite, everything is built
+  # (programs, libraries, test binaries); without it, only the programs.
+  if(EXCAVATOR_CROSS_TEST_SUITE)
+    set(build_targets "")
+  else()
+    set(build_targets --target ${bus_programs})
+  endif()
   # `-B` replaces the preset's binaryDir, so the test never touches build-${preset}/.
   add_test(NAME cross_${preset}_build
-    COMMAND sh -c "\"$0\" --preset ${preset} -B \"$1\" && \"$0\" --build \"$1\" -j ${EXCAVATOR_CROSS_TEST_JOBS} --target excavator-sim excavator-controller excavator-plant"
+    COMMAND sh -c "\"$0\" --preset ${preset} -B \"$1\" -DEXCAVATOR_BUILD_TESTS=${EXCAVATOR_CROSS_TEST_SUITE} && \"$0\" --build \"$1\" -j ${EXCAVATOR_CROSS_TEST_JOBS} ${build_targets}"
             "${CMAKE_COMMAND}" "${sub_build}"
     WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
   # RUN_SERIAL: the build takes both cores for minutes, which would make the real-time HIL
   # tests miss deadlines for reasons of their own.
   set_tests_properties(cross_${preset}_build PROPERTIES
     LABELS cross
-    TIMEOUT 1800
+    TIMEOUT 3600
     RUN_SERIAL TRUE
     FIXTURES_SETUP cross_${preset}_programs)
 
@@ -53,4 +92,46 @@ foreach(preset IN LISTS EXCAVATOR_CROSS_TEST_PRESETS)
     LABELS cross
     TIMEOUT 600
     FIXTURES_REQUIRED cross_${preset}_programs)
+
+  if(EXCAVATOR_CROSS_TEST_SUITE)
+    # The suite under qemu-user, as `ctest --preset ${preset}` runs it (CMakePresets.json).
+    # RUN_SERIAL: it takes both cores for minutes.
+    add_test(NAME cross_${preset}_suite
+      COMMAND "${CMAKE_CTEST_COMMAND}" --test-dir "${sub_build}" ${cross_suite_args})
+    set_tests_properties(cross_${preset}_suite PROPERTIES
+      LABELS cross
+      TIMEOUT 3600
+      RUN_SERIAL TRUE
+      FIXTURES_REQUIRED cross_${preset}_programs)
+  endif()
 endforeach()
+
+# The fully static aarch64 programs (preset aarch64-static) under qemu-aarch64-static without
+# -L: no target loader, no target libc. cross_determinism.py --no-sysroot checks that the
+# programs are static, that a dynamic one fails this way (so the check can fail), and that
+# the static excavator-sim's dig equals the host's.
+if(EXCAVATOR_CROSS_TEST_STATIC AND EXCAVATOR_CROSS_CXX_aarch64 AND EXCAVATOR_CROSS_QEMU_aarch64)
+  set(static_build "${CMAKE_BINARY_DIR}/cross-aarch64-static")
+  add_test(NAME cross_aarch64_static_build
+    COMMAND sh -c "\"$0\" --preset aarch64-static -B \"$1\" && \"$0\" --build \"$1\" -j ${EXCAVATOR_CROSS_TEST_JOBS} --target ${bus_programs}"
+            "${CMAKE_COMMAND}" "${static_build}"
+    WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(cross_aarch64_static_build PROPERTIES
+    LABELS cross
+    TIMEOUT 3600
+    RUN_SERIAL TRUE
+    FIXTURES_SETUP cross_aarch64_static_programs)
+
+  set(dynamic_reference "")
+  if("aarch64" IN_LIST EXCAVATOR_CROSS_TEST_PRESETS)
+    set(dynamic_reference --dynamic-reference "${CMAKE_BINARY_DIR}/cross-aarch64/bin/excavator-sim")
+  endif()
+  add_test(NAME cross_aarch64_static_runs_without_libc
+    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/cross_determinism.py"
+            "$<TARGET_FILE_DIR:excavator-sim>" "${static_build}/bin" "${EXCAVATOR_CROSS_QEMU_aarch64}"
+            --no-sysroot --expect bit-identical ${dynamic_reference})
+  set_tests_properties(cross_aarch64_static_runs_without_libc PROPERTIES
+    LABELS cross
+    TIMEOUT 600
+    FIXTURES_REQUIRED "cross_aarch64_static_programs;cross_aarch64_programs")
+endif()

@@ -6,13 +6,19 @@ qemu-user) for the homogeneous and the bilayered soil, compares their trajectory
 summary.json, and prints the largest difference of every column and summary figure. Also runs
 `--help` of the cross-built bus programs under the emulator: they must start on the target.
 
-  cross_determinism.py HOST_BIN CROSS_BIN QEMU [--sysroot DIR] [--expect MODE] [--work DIR]
+  cross_determinism.py HOST_BIN CROSS_BIN QEMU [--sysroot DIR | --no-sysroot [--dynamic-reference EXE]]
+                       [--expect MODE] [--work DIR]
   cross_determinism.py HOST_BIN --measure-host-spread N
 
 --expect bit-identical   both files byte for byte equal (what aarch64 gives, toolchains/).
 --expect tolerance       the tolerances below (what armhf gives; see WHY below).
 --measure-host-spread N  how much the host's own run moves under N one-ulp changes of a plant
                          parameter: the measurement the tolerances come from.
+--no-sysroot             the cross programs are fully static (preset aarch64-static): run them
+                         under QEMU without -L, i.e. with no target loader or C library at all.
+                         Each must be an ELF without a program interpreter; with
+                         --dynamic-reference, that dynamic program must fail to start the same
+                         way (proof that nothing of the target's libc was within reach).
 
 Exit codes: 0 the results agree as expected; 1 they do not; 2 bad arguments or a program failed.
 
@@ -209,6 +215,54 @@ def compare_scenario(scenario, host_dir, cross_dir, expect):
     return failures
 
 
+def program_interpreter(path):
+    """The PT_INTERP path of an ELF executable (its dynamic loader), or None if it is static."""
+    with open(path, "rb") as f:
+        data = f.read()
+    if data[:4] != b"\x7fELF":
+        raise RunFailed(f"{path}: not an ELF executable")
+    order = "<" if data[5] == 1 else ">"
+    # ELF header: e_phoff, e_phentsize, e_phnum; program header: p_type, p_offset, p_filesz.
+    if data[4] == 2:  # ELFCLASS64
+        word, phoff_at, phnum_at, offset_at, size_at = "Q", 32, 54, 8, 32
+    else:
+        word, phoff_at, phnum_at, offset_at, size_at = "I", 28, 42, 4, 16
+    phoff, = struct.unpack_from(order + word, data, phoff_at)
+    phentsize, phnum = struct.unpack_from(order + "HH", data, phnum_at)
+    for k in range(phnum):
+        entry = phoff + k * phentsize
+        p_type, = struct.unpack_from(order + "I", data, entry)
+        if p_type == 3:  # PT_INTERP
+            offset, = struct.unpack_from(order + word, data, entry + offset_at)
+            size, = struct.unpack_from(order + word, data, entry + size_at)
+            return data[offset:offset + size].rstrip(b"\0").decode()
+    return None
+
+
+def check_static(cross_bin, qemu, dynamic_reference):
+    """--no-sysroot: every program static, and a dynamic one cannot start without -L."""
+    failures = []
+    for program in ("excavator-sim", *BUS_PROGRAMS):
+        interpreter = program_interpreter(os.path.join(cross_bin, program))
+        print(f"== {program}: {'static, no program interpreter' if interpreter is None else 'dynamic: ' + interpreter}")
+        if interpreter is not None:
+            failures.append(f"{program} is not static: it needs {interpreter}")
+    if dynamic_reference:
+        result = subprocess.run([qemu, dynamic_reference, "--version"], capture_output=True, text=True, check=False)
+        print(f"== the dynamic {dynamic_reference} under {os.path.basename(qemu)} without -L: exit "
+              f"{result.returncode} ({result.stderr.strip()[:120]!r})")
+        if result.returncode == 0:
+            failures.append(f"{dynamic_reference} starts without -L: the target's libc is reachable, so the "
+                            "static check proves nothing")
+    result = subprocess.run([qemu, os.path.join(cross_bin, "excavator-sim"), "--version"],
+                            capture_output=True, text=True, check=False)
+    print(f"== static excavator-sim --version under {os.path.basename(qemu)} without -L: exit {result.returncode}, "
+          f"{result.stdout.strip()!r}")
+    if result.returncode != 0 or not result.stdout.startswith("excavator-sim"):
+        failures.append(f"static excavator-sim --version: exit {result.returncode}, {result.stderr.strip()[:200]!r}")
+    return failures
+
+
 def check_bus_programs_start(prefix, cross_bin):
     """The bus programs' --help under the emulator: exit 0 and their usage line."""
     failures = []
@@ -274,6 +328,10 @@ def main():
     parser.add_argument("cross_bin", nargs="?", help="bin directory of the cross build")
     parser.add_argument("qemu", nargs="?", help="qemu-user binary, e.g. /usr/bin/qemu-aarch64-static")
     parser.add_argument("--sysroot", help="target root for qemu -L (default: Debian's, from the ELF machine)")
+    parser.add_argument("--no-sysroot", action="store_true",
+                        help="fully static cross programs: run them without -L (no target libc)")
+    parser.add_argument("--dynamic-reference", metavar="EXE",
+                        help="with --no-sysroot: a dynamic target program that must fail to start without -L")
     parser.add_argument("--expect", choices=("bit-identical", "tolerance"), default="tolerance")
     parser.add_argument("--work", help="keep the runs in this directory (default: a temporary one, removed)")
     parser.add_argument("--measure-host-spread", type=int, metavar="N")
@@ -294,12 +352,18 @@ def main():
             print("NOTE: this host's libm is glibc's non-FMA family; checking the tolerances instead "
                   "of bit identity")
             expect = "tolerance"
-        sysroot = args.sysroot or SYSROOT_OF_ELF_MACHINE.get(elf_machine(os.path.join(args.cross_bin, "excavator-sim")))
-        if sysroot is None:
-            raise RunFailed("unknown target architecture: give --sysroot")
-        prefix = [args.qemu, "-L", sysroot]
-        print(f"host {args.host_bin}  vs  cross {args.cross_bin} under {args.qemu} -L {sysroot}; expect {expect}")
-        failures = check_bus_programs_start(prefix, args.cross_bin)
+        if args.no_sysroot:
+            prefix = [args.qemu]
+            print(f"host {args.host_bin}  vs  static cross {args.cross_bin} under {args.qemu} without -L; expect {expect}")
+            failures = check_static(args.cross_bin, args.qemu, args.dynamic_reference)
+        else:
+            sysroot = args.sysroot or SYSROOT_OF_ELF_MACHINE.get(elf_machine(os.path.join(args.cross_bin, "excavator-sim")))
+            if sysroot is None:
+                raise RunFailed("unknown target architecture: give --sysroot")
+            prefix = [args.qemu, "-L", sysroot]
+            print(f"host {args.host_bin}  vs  cross {args.cross_bin} under {args.qemu} -L {sysroot}; expect {expect}")
+            failures = []
+        failures += check_bus_programs_start(prefix, args.cross_bin)
         for scenario in SCENARIOS:
             host_dir = run_sim([], args.host_bin, scenario, os.path.join(work, f"host-{scenario}"))
             cross_dir = run_sim(prefix, args.cross_bin, scenario, os.path.join(work, f"cross-{scenario}"))

@@ -14,6 +14,18 @@ excavator_add_gtest(test_hal_can
   LIBS excavator_can excavator_allocation_counter
   LABELS unit)
 
+# The candump log format against third-party tools (label unit: no CAN interface needed):
+# python-can's CanutilsLogWriter/Reader (python3-can) and can-utils' log2long, log2asc and
+# asc2log, through excavator-trace, the program built on hal/can/candump_log. Host only.
+if(TARGET excavator-trace AND NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME hal_can_candump_third_party
+    COMMAND "${EXCAVATOR_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/test_candump_third_party.py")
+  set_tests_properties(hal_can_candump_third_party PROPERTIES
+    ENVIRONMENT "EXCAVATOR_TRACE=$<TARGET_FILE:excavator-trace>"
+    LABELS unit
+    TIMEOUT 120)
+endif()
+
 # SocketCanBus over a real vcan0 (label hil): one ctest entry runs the whole binary inside
 # tools/vcan-sandbox (a user-mode Linux kernel with CAN where the host has none), so the test
 # binary cannot be discovered test by test on the host. Linux only; not when cross-compiling

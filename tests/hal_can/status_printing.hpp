@@ -1,7 +1,6 @@
-// GoogleTest printers for the bus layer's status enums, so that a failed expectation reads
-// "tx_buffer_full" instead of "1-byte object <01>".
 #pragma once
-
+/// GoogleTest printers for the bus layer's status enums, so that a failed expectation reads
+/// "tx_buffer_full" instead of "1-byte object <01>".
 #include <ostream>
 
 #include "hal/can/can_bus.hpp"

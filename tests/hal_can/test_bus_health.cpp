@@ -1,9 +1,9 @@
 // Error-frame accounting shared by every backend: each class counted, the bus-off and
 // error-passive states followed, the controller's error counters kept. The frames below are
 // built as a Linux CAN driver builds them (linux/can/error.h).
-#include "hal/can/bus_health.hpp"
-
 #include <gtest/gtest.h>
+
+#include "hal/can/bus_health.hpp"
 
 namespace hal::can {
 namespace {

@@ -1,10 +1,9 @@
 // CanFrame: validity, payload view, message comparison, construction from bytes.
-#include "hal/can/can_frame.hpp"
-
-#include <gtest/gtest.h>
-
 #include <array>
 #include <cstdint>
+#include <gtest/gtest.h>
+
+#include "hal/can/can_frame.hpp"
 
 namespace hal::can {
 namespace {

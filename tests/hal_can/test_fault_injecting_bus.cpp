@@ -1,11 +1,9 @@
 // FaultInjectingBus over the virtual bus: lost, corrupted and refused frames happen exactly as
 // armed, and the decorated node's counters tell the truth about them.
-#include "hal/can/fault_injecting_bus.hpp"
-
 #include <gtest/gtest.h>
-
 #include <vector>
 
+#include "hal/can/fault_injecting_bus.hpp"
 #include "hal/can/virtual_bus.hpp"
 #include "tests/hal_can/status_printing.hpp"
 

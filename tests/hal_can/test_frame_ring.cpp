@@ -1,7 +1,7 @@
 // FrameRing: first in, first out across the wrap-around; full and empty leave things unchanged.
-#include "hal/can/frame_ring.hpp"
-
 #include <gtest/gtest.h>
+
+#include "hal/can/frame_ring.hpp"
 
 namespace hal::can {
 namespace {

@@ -1,7 +1,7 @@
 // IdFilter: exactly the named identifiers pass; out-of-range identifiers are refused.
-#include "hal/can/id_filter.hpp"
-
 #include <gtest/gtest.h>
+
+#include "hal/can/id_filter.hpp"
 
 namespace hal::can {
 namespace {

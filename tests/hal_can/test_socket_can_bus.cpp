@@ -4,21 +4,19 @@
 // The identifiers 0x6A0..0x6AF are this test's, so that it can share a host's vcan0 with other
 // programs. Tests that fake controller errors or take interfaces down need a bus of their own
 // (VCAN_SANDBOX=uml: each sandbox boots its own kernel) and are skipped elsewhere.
-#include "hal/can/linux/socket_can_bus.hpp"
-
-#include <gtest/gtest.h>
-
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <regex>
 #include <string>
 #include <unistd.h>
 #include <vector>
 
 #include "hal/can/candump_log.hpp"
+#include "hal/can/linux/socket_can_bus.hpp"
 #include "hal/os/allocation_counter.hpp"
 #include "tests/hal_can/status_printing.hpp"
 
@@ -84,8 +82,8 @@ bool kernel_lists_filter(const std::string& iface, std::uint16_t id) {
 }
 
 // Opens `bus` or ends the test with the open error's message (ASSERT needs the test's body).
-#define OPEN_OR_FAIL(bus, ...)                                            \
-  auto bus##_opened = SocketCanBus::open(__VA_ARGS__);                    \
+#define OPEN_OR_FAIL(bus, ...)                                           \
+  auto bus##_opened = SocketCanBus::open(__VA_ARGS__);                   \
   ASSERT_TRUE(bus##_opened.has_value()) << bus##_opened.error().message; \
   SocketCanBus& bus = bus##_opened.value()
 
@@ -144,9 +142,9 @@ TEST(SocketCanBus, KernelFiltersDropForeignExtendedAndRemoteFrames) {
   const std::string iface = interface_name();
   OPEN_OR_FAIL(sender, iface, IdFilter::none());
   OPEN_OR_FAIL(receiver, iface, only({0x6A1}));
-  ASSERT_EQ(sender.send(frame(0x6A2, {0xEE})), SendStatus::ok);            // foreign identifier
-  ASSERT_EQ(run("cansend " + iface + " 000006A1#EE"), 0);                  // extended, same low bits
-  ASSERT_EQ(run("cansend " + iface + " 6A1#R"), 0);                        // remote request
+  ASSERT_EQ(sender.send(frame(0x6A2, {0xEE})), SendStatus::ok);  // foreign identifier
+  ASSERT_EQ(run("cansend " + iface + " 000006A1#EE"), 0);        // extended, same low bits
+  ASSERT_EQ(run("cansend " + iface + " 6A1#R"), 0);              // remote request
   ASSERT_EQ(sender.send(frame(0x6A1, {0x01})), SendStatus::ok);
   ASSERT_EQ(run("cansend " + iface + " 6A3#EE"), 0);
   ASSERT_EQ(sender.send(frame(0x6A1, {0x02})), SendStatus::ok);
@@ -203,7 +201,9 @@ TEST(SocketCanBus, CandumpSeesOurFrameAndPrintsTheLineOurWriterFormats) {
   EXPECT_EQ(std::string(writer.format(got, buffer).value()), std::string(line));
   const auto parsed = parse_candump_log_line(line);
   ASSERT_TRUE(parsed.has_value()) << describe(parsed.error());
-  EXPECT_TRUE(carry_same_message(parsed->frame, sent));
+  const std::optional<CanFrame> parsed_frame = to_can_frame(*parsed);
+  ASSERT_TRUE(parsed_frame.has_value()) << "candump logged a classical standard data frame";
+  EXPECT_TRUE(carry_same_message(*parsed_frame, sent));
 }
 
 TEST(SocketCanBus, LoopbackOffHidesOurFramesFromOtherSockets) {

@@ -1,15 +1,13 @@
 // VirtualBus: delivery to every other endpoint, acceptance filters, order, overflow counting,
 // virtual-clock timestamps, refusal of invalid frames, injected bus-off, waiting across
 // threads, and no heap allocation in send/receive.
-#include "hal/can/virtual_bus.hpp"
-
-#include <gtest/gtest.h>
-
 #include <array>
 #include <cstdint>
+#include <gtest/gtest.h>
 #include <thread>
 #include <vector>
 
+#include "hal/can/virtual_bus.hpp"
 #include "hal/os/allocation_counter.hpp"
 #include "tests/hal_can/status_printing.hpp"
 

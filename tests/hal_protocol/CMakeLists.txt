@@ -56,17 +56,21 @@ set_tests_properties(hal_protocol_codegen PROPERTIES
   LABELS unit
   TIMEOUT 120)
 
-# The bus-log viewer of docs/PROTOCOL.md decodes the hand-computed frames to their values.
-add_test(NAME hal_protocol_candump_decode
-  COMMAND "${EXCAVATOR_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/test_candump_decode.py")
-set_tests_properties(hal_protocol_candump_decode PROPERTIES
-  ENVIRONMENT "CANDUMP_DECODE=${PROJECT_SOURCE_DIR}/hal/codegen/candump_decode.py;EXCAVATOR_DBC=${EXCAVATOR_DBC}"
-  LABELS unit
-  TIMEOUT 120)
+# The bus-log viewer of docs/PROTOCOL.md (excavator-trace) decodes the hand-computed frames to
+# their values, judges E2E as the firmware does, and counts bits and bus load exactly. A host
+# program: not in a cross build (tools/ builds it for the target there).
+if(TARGET excavator-trace AND NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME hal_protocol_excavator_trace
+    COMMAND "${EXCAVATOR_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/test_excavator_trace.py")
+  set_tests_properties(hal_protocol_excavator_trace PROPERTIES
+    ENVIRONMENT "EXCAVATOR_TRACE=$<TARGET_FILE:excavator-trace>"
+    LABELS unit
+    TIMEOUT 120)
+endif()
 
 # docs/PROTOCOL.md's generated sections (frame table, value tables, bus load) are those the
 # DBC implies, every fault code has a documented reaction, and the real-time bus load with
-# worst-case bit stuffing stays within the 40 % budget of issue 3.
+# worst-case bit stuffing stays within the 40 % budget of docs/PROTOCOL.md (Bus load).
 add_test(NAME hal_protocol_doc_matches_dbc
   COMMAND "${EXCAVATOR_PYTHON3}" "${EXCAVATOR_DBC_CODEGEN}" "${EXCAVATOR_DBC}"
           --check-doc "${PROJECT_SOURCE_DIR}/docs/PROTOCOL.md" --max-load-percent 40)

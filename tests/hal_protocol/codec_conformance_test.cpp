@@ -6,11 +6,10 @@
 // tests run over hal/excavator.dbc and over tests/hal_protocol/codec_features.dbc, which holds
 // the features the project's DBC does not use (Motorola byte order, 1- and 52-bit fields,
 // [0|0] limits, a message without payload), so the generator is proven for both.
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <gtest/gtest.h>
 #include <limits>
 #include <map>
 #include <random>
@@ -101,8 +100,7 @@ class CodecConformance : public ::testing::Test {
   void SetUp() override {
     dbc_ = &dbc_file(C::Dbc::kPath);
     message_ = dbc_->message(std::string(MessageType::kName));
-    ASSERT_NE(message_, nullptr) << MessageType::kName << " is generated but not in "
-                                 << C::Dbc::kPath;
+    ASSERT_NE(message_, nullptr) << MessageType::kName << " is generated but not in " << C::Dbc::kPath;
     payload_ = message_->payload();
     ASSERT_EQ(payload_.size(), MessageType::kSignalCount) << MessageType::kName;
   }
@@ -224,8 +222,8 @@ TYPED_TEST_P(CodecConformance, PackedFramesEqualTheBitByBitReference) {
     ASSERT_EQ(packed.id, Message::kId);
     ASSERT_EQ(packed.dlc, Message::kDlc);
     ASSERT_EQ(as_frame(packed.data), expected)
-        << Message::kName << " frame " << n << ": packed " << bytes_text(as_frame(packed.data), 8)
-        << "expected " << bytes_text(expected, 8);
+        << Message::kName << " frame " << n << ": packed " << bytes_text(as_frame(packed.data), 8) << "expected "
+        << bytes_text(expected, 8);
 
     const auto decoded = unpack<Message>(packed.payload());
     ASSERT_TRUE(decoded.ok()) << Message::kName << " frame " << n;
@@ -253,9 +251,8 @@ TYPED_TEST_P(CodecConformance, EveryGridValueSurvivesPackAndUnpack) {
         candidates.push_back(raw);
       }
     } else {
-      for (const std::int64_t raw :
-           {signal.raw_min, signal.raw_min + 1, std::int64_t{-1}, std::int64_t{0}, std::int64_t{1},
-            signal.raw_max - 1, signal.raw_max}) {
+      for (const std::int64_t raw : {signal.raw_min, signal.raw_min + 1, std::int64_t{-1}, std::int64_t{0},
+                                     std::int64_t{1}, signal.raw_max - 1, signal.raw_max}) {
         if (raw >= signal.raw_min && raw <= signal.raw_max) {
           candidates.push_back(raw);
         }
@@ -271,16 +268,15 @@ TYPED_TEST_P(CodecConformance, EveryGridValueSurvivesPackAndUnpack) {
       const hal::protocol::PackedFrame packed = pack(this->message_from(raws), 0);
       const std::int64_t sent = get_raw(as_frame(packed.data), signal);
       const auto decoded = unpack<Message>(packed.payload());
-      const bool good = packed.result.ok() && sent == raw && decoded.ok() &&
-                        get_signal(decoded.msg, i) == physical_of(signal, raw);
+      const bool good =
+          packed.result.ok() && sent == raw && decoded.ok() && get_signal(decoded.msg, i) == physical_of(signal, raw);
       if (!good && ++failures <= 5U) {
         ADD_FAILURE() << Message::kName << "." << signal.name << ": raw " << raw << " (physical "
-                      << physical_of(signal, raw) << ") was sent as raw " << sent
-                      << " and decoded as " << get_signal(decoded.msg, i);
+                      << physical_of(signal, raw) << ") was sent as raw " << sent << " and decoded as "
+                      << get_signal(decoded.msg, i);
       }
     }
-    EXPECT_EQ(failures, 0U) << Message::kName << "." << signal.name << " of " << candidates.size()
-                            << " values";
+    EXPECT_EQ(failures, 0U) << Message::kName << "." << signal.name << " of " << candidates.size() << " values";
   }
 }
 
@@ -294,8 +290,8 @@ TYPED_TEST_P(CodecConformance, PackRoundsToTheNearestGridValue) {
     for (int n = 0; n < 2000; ++n) {
       std::vector<std::int64_t> raws = this->random_valid_raws();
       const std::int64_t raw = std::clamp(raws[i], signal.raw_min + 1, signal.raw_max - 1);
-      for (const auto& [fraction, expected_raw] : std::vector<std::pair<double, std::int64_t>>{
-               {0.4, raw}, {-0.4, raw}, {0.6, raw + 1}, {-0.6, raw - 1}}) {
+      for (const auto& [fraction, expected_raw] :
+           std::vector<std::pair<double, std::int64_t>>{{0.4, raw}, {-0.4, raw}, {0.6, raw + 1}, {-0.6, raw - 1}}) {
         raws[i] = raw;
         Message msg = this->message_from(raws);
         ASSERT_TRUE(set_signal(msg, i, physical_of(signal, raw) + fraction * signal.scale));
@@ -322,10 +318,8 @@ TYPED_TEST_P(CodecConformance, PackClampsOutOfRangeValuesAndSaysSo) {
     std::vector<std::pair<double, std::int64_t>> beyond;  // physical value, raw sent
     if (signal.values.empty()) {
       for (const double step : {1.0, 2.0, 1e3}) {
-        beyond.emplace_back(physical_of(signal, signal.raw_max) + step * signal.scale,
-                            signal.raw_max);
-        beyond.emplace_back(physical_of(signal, signal.raw_min) - step * signal.scale,
-                            signal.raw_min);
+        beyond.emplace_back(physical_of(signal, signal.raw_max) + step * signal.scale, signal.raw_max);
+        beyond.emplace_back(physical_of(signal, signal.raw_min) - step * signal.scale, signal.raw_min);
       }
       if (signal.scale != 1.0 || signal.offset != 0.0) {
         beyond.emplace_back(std::numeric_limits<double>::infinity(), signal.raw_max);
@@ -373,10 +367,8 @@ TYPED_TEST_P(CodecConformance, UnpackFlagsRawValuesOutsideTheLimits) {
     const DbcSignal& signal = *this->payload_[i];
     SCOPED_TRACE(std::string(Message::kName) + "." + signal.name);
     std::set<std::int64_t> bad;
-    for (const std::int64_t raw :
-         {signal.raw_min - 1, signal.raw_max + 1, signal.field_min(), signal.field_max()}) {
-      if (raw >= signal.field_min() && raw <= signal.field_max() &&
-          !this->is_valid_raw(signal, raw)) {
+    for (const std::int64_t raw : {signal.raw_min - 1, signal.raw_max + 1, signal.field_min(), signal.field_max()}) {
+      if (raw >= signal.field_min() && raw <= signal.field_max() && !this->is_valid_raw(signal, raw)) {
         bad.insert(raw);
       }
     }
@@ -392,8 +384,7 @@ TYPED_TEST_P(CodecConformance, UnpackFlagsRawValuesOutsideTheLimits) {
     for (const std::int64_t raw : bad) {
       Frame frame = reference_frame(*this->message_, raws, 3);
       put_raw(frame, signal, raw);
-      const auto decoded =
-          unpack<Message>(std::span<const std::uint8_t>(frame.data(), Message::kDlc));
+      const auto decoded = unpack<Message>(std::span<const std::uint8_t>(frame.data(), Message::kDlc));
       EXPECT_EQ(decoded.result.status, CodecStatus::out_of_range) << "raw " << raw;
       EXPECT_EQ(decoded.result.signal_mask, std::uint64_t{1} << i) << "raw " << raw;
       // Decoded anyway, for diagnostics (e.g. the value in a fault log).
@@ -430,17 +421,14 @@ TYPED_TEST_P(CodecConformance, CounterAndCrcAreWhereTheDbcSaysAndUnusedBitsAreZe
       EXPECT_EQ((frame[bit / 8U] >> (bit % 8U)) & 1U, 0U) << "unused bit " << bit;
     }
     const hal::protocol::E2eStatus status = receiver.check(packed.payload(), counter);
-    EXPECT_EQ(status,
-              counter == 0U ? hal::protocol::E2eStatus::initial : hal::protocol::E2eStatus::ok);
+    EXPECT_EQ(status, counter == 0U ? hal::protocol::E2eStatus::initial : hal::protocol::E2eStatus::ok);
   }
 }
 
-REGISTER_TYPED_TEST_SUITE_P(CodecConformance, ConstantsAreTheDbcs,
-                            PackedFramesEqualTheBitByBitReference,
+REGISTER_TYPED_TEST_SUITE_P(CodecConformance, ConstantsAreTheDbcs, PackedFramesEqualTheBitByBitReference,
                             EveryGridValueSurvivesPackAndUnpack, PackRoundsToTheNearestGridValue,
-                            PackClampsOutOfRangeValuesAndSaysSo,
-                            UnpackFlagsRawValuesOutsideTheLimits, UnpackRejectsEveryOtherLength,
-                            CounterAndCrcAreWhereTheDbcSaysAndUnusedBitsAreZero);
+                            PackClampsOutOfRangeValuesAndSaysSo, UnpackFlagsRawValuesOutsideTheLimits,
+                            UnpackRejectsEveryOtherLength, CounterAndCrcAreWhereTheDbcSaysAndUnusedBitsAreZero);
 
 struct MessageName {
   template <typename C>
@@ -457,11 +445,9 @@ INSTANTIATE_TYPED_TEST_SUITE_P(FeaturesDbc, CodecConformance, FeatureCases, Mess
 // Not per message: the reader sees no message the generator left out (or the reverse).
 TEST(CodecConformanceCatalogue, EveryDbcMessageIsGeneratedOnce) {
   for (const auto& [path, ids] : std::vector<std::pair<std::string, std::vector<std::uint32_t>>>{
-           {EXCAVATOR_DBC_PATH,
-            {hal::protocol::kMessageIds.begin(), hal::protocol::kMessageIds.end()}},
+           {EXCAVATOR_DBC_PATH, {hal::protocol::kMessageIds.begin(), hal::protocol::kMessageIds.end()}},
            {CODEC_FEATURES_DBC_PATH,
-            {hal_protocol_test::features::kMessageIds.begin(),
-             hal_protocol_test::features::kMessageIds.end()}}}) {
+            {hal_protocol_test::features::kMessageIds.begin(), hal_protocol_test::features::kMessageIds.end()}}}) {
     std::vector<std::uint32_t> in_dbc;
     for (const DbcMessage& message : dbc_file(path).messages) {
       in_dbc.push_back(message.id);

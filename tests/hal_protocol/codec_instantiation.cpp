@@ -17,18 +17,14 @@ std::uint32_t round_trip(std::span<const std::uint8_t> bytes, std::uint64_t now_
   const auto received = receiver.receive(bytes, now_ticks);
   const hal::protocol::PackedFrame packed = pack(received.msg, 0);
   const auto decoded = hal::protocol::unpack<Message>(packed.payload());
-  return (received.usable() ? 1U : 0U) + (decoded.ok() ? 2U : 0U) +
-         (receiver.timed_out(now_ticks) ? 4U : 0U);
+  return (received.usable() ? 1U : 0U) + (decoded.ok() ? 2U : 0U) + (receiver.timed_out(now_ticks) ? 4U : 0U);
 }
 
 }  // namespace
 
-std::uint32_t protocol_codec_instantiation(std::span<const std::uint8_t> bytes,
-                                           std::uint64_t now_ticks);
+std::uint32_t protocol_codec_instantiation(std::span<const std::uint8_t> bytes, std::uint64_t now_ticks);
 
-std::uint32_t protocol_codec_instantiation(std::span<const std::uint8_t> bytes,
-                                           std::uint64_t now_ticks) {
-  return std::apply(
-      [&](auto... message) { return (round_trip<decltype(message)>(bytes, now_ticks) + ...); },
-      hal::protocol::MessageTypes{});
+std::uint32_t protocol_codec_instantiation(std::span<const std::uint8_t> bytes, std::uint64_t now_ticks) {
+  return std::apply([&](auto... message) { return (round_trip<decltype(message)>(bytes, now_ticks) + ...); },
+                    hal::protocol::MessageTypes{});
 }

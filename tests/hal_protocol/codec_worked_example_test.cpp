@@ -1,9 +1,8 @@
 // Frames worked out by hand in docs/PROTOCOL.md ("Worked example"), byte for byte. These pin
 // the wire format independently of both the generator and the test's DBC reader.
-#include <gtest/gtest.h>
-
 #include <array>
 #include <cstdint>
+#include <gtest/gtest.h>
 
 #include "hal/protocol/excavator_messages.hpp"
 
@@ -23,8 +22,7 @@ TEST(CodecWorkedExample, CylinderCommandFrameIsTheHandComputedOne) {
   ASSERT_TRUE(packed.result.ok());
   EXPECT_EQ(packed.id, 0x100U);
   EXPECT_EQ(packed.dlc, 8U);
-  EXPECT_EQ(packed.data,
-            (std::array<std::uint8_t, 8>{0x58, 0xA5, 0x86, 0x61, 0x79, 0x3E, 0x19, 0x00}));
+  EXPECT_EQ(packed.data, (std::array<std::uint8_t, 8>{0x58, 0xA5, 0x86, 0x61, 0x79, 0x3E, 0x19, 0x00}));
 }
 
 TEST(CodecWorkedExample, EncoderBoomArmFrameIsTheHandComputedOne) {

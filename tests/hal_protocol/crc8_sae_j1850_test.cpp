@@ -8,10 +8,9 @@
 //   them (F2 01 83 -> 0x37) through by hand, bit by bit.
 #include "hal/protocol/crc8_sae_j1850.hpp"
 
-#include <gtest/gtest.h>
-
 #include <array>
 #include <cstdint>
+#include <gtest/gtest.h>
 #include <random>
 #include <span>
 #include <string_view>
@@ -50,8 +49,7 @@ TEST(Crc8SaeJ1850, MatchesTheAutosarCrcLibraryExamples) {
   };
   for (const AutosarExample& example : examples) {
     EXPECT_EQ(crc8_sae_j1850(example.data), example.crc)
-        << "example with " << example.data.size() << " bytes, first 0x" << std::hex
-        << int{example.data.front()};
+        << "example with " << example.data.size() << " bytes, first 0x" << std::hex << int{example.data.front()};
   }
 }
 

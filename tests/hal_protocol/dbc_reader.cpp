@@ -38,9 +38,7 @@ std::int64_t raw_limit(double limit, const DbcSignal& signal, const std::string&
 
 }  // namespace
 
-std::int64_t DbcSignal::field_min() const {
-  return is_signed ? -(std::int64_t{1} << (length - 1U)) : 0;
-}
+std::int64_t DbcSignal::field_min() const { return is_signed ? -(std::int64_t{1} << (length - 1U)) : 0; }
 
 std::int64_t DbcSignal::field_max() const {
   return is_signed ? (std::int64_t{1} << (length - 1U)) - 1
@@ -83,9 +81,8 @@ DbcFile read_dbc(const std::string& path) {
   DbcFile dbc;
   dbc.path = path;
   static const std::regex message_re(R"re(^BO_\s+(\d+)\s+(\w+)\s*:\s*(\d+)\s+(\w+)\s*$)re");
-  static const std::regex signal_re(
-      R"re(^SG_\s+(\w+)\s*:\s*(\d+)\|(\d+)@([01])([+-])\s*\(([^,]+),([^)]+)\)\s*)re"
-      R"re(\[([^|]+)\|([^\]]+)\]\s*"([^"]*)"\s*(.*)$)re");
+  static const std::regex signal_re(R"re(^SG_\s+(\w+)\s*:\s*(\d+)\|(\d+)@([01])([+-])\s*\(([^,]+),([^)]+)\)\s*)re"
+                                    R"re(\[([^|]+)\|([^\]]+)\]\s*"([^"]*)"\s*(.*)$)re");
   static const std::regex attribute_re(R"re(^BA_\s+"(\w+)"\s+BO_\s+(\d+)\s+(-?\d+)\s*;\s*$)re");
   static const std::regex value_table_re(R"re(^VAL_\s+(\d+)\s+(\w+)\s+(.*);\s*$)re");
   static const std::regex value_entry_re(R"re((-?\d+)\s+"([^"]*)")re");
@@ -178,8 +175,7 @@ DbcFile read_dbc(const std::string& path) {
         fail(path, line, "VAL_ for an unknown signal");
       }
       const std::string entries = m[3];
-      for (std::sregex_iterator it(entries.begin(), entries.end(), value_entry_re), end; it != end;
-           ++it) {
+      for (std::sregex_iterator it(entries.begin(), entries.end(), value_entry_re), end; it != end; ++it) {
         signal->values[std::stoll((*it)[1])] = (*it)[2];
       }
     } else {

@@ -1,12 +1,11 @@
-// tests/hal_protocol/dbc_reader.hpp: a deliberately small, independent DBC reader for tests.
-//
-// It shares no code with the generator (hal/codegen/dbc_codegen.py): it reads the BO_, SG_,
-// BA_ ... BO_ and VAL_ lines of a DBC by itself, so that a test that
-// compares the generated codec against it catches a generator bug instead of repeating it.
-// Limitation, on purpose: every statement it reads must sit on one line (true for the
-// project's DBCs); everything else in the file is skipped.
 #pragma once
-
+/// A deliberately small, independent DBC reader for tests.
+///
+/// It shares no code with the generator (hal/codegen/dbc_codegen.py): it reads the BO_, SG_,
+/// BA_ ... BO_ and VAL_ lines of a DBC by itself, so that a test that
+/// compares the generated codec against it catches a generator bug instead of repeating it.
+/// Limitation, on purpose: every statement it reads must sit on one line (true for the
+/// project's DBCs); everything else in the file is skipped.
 #include <cstddef>
 #include <cstdint>
 #include <map>

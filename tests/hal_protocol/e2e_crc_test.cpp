@@ -1,9 +1,8 @@
 // The E2E CRC of a frame: CRC-8 SAE J1850 over the data ID (low byte, high byte) and the
 // payload bytes 1..DLC-1, in the AUTOSAR E2E profile 1 call sequence (e2e_frame.hpp).
-#include <gtest/gtest.h>
-
 #include <array>
 #include <cstdint>
+#include <gtest/gtest.h>
 #include <random>
 #include <span>
 #include <vector>
@@ -98,8 +97,7 @@ TEST(E2eCrc, IsLinearSoDataIdsSeparateMessagesForAnyPayload) {
     }
     const auto id_a = static_cast<std::uint16_t>(byte(rng) << 8 | byte(rng));
     const auto id_b = static_cast<std::uint16_t>(byte(rng) << 8 | byte(rng));
-    ASSERT_EQ(e2e_crc(id_a, a) ^ e2e_crc(id_b, b),
-              e2e_crc(static_cast<std::uint16_t>(id_a ^ id_b), x));
+    ASSERT_EQ(e2e_crc(id_a, a) ^ e2e_crc(id_b, b), e2e_crc(static_cast<std::uint16_t>(id_a ^ id_b), x));
   }
 
   struct Entry {
@@ -110,9 +108,7 @@ TEST(E2eCrc, IsLinearSoDataIdsSeparateMessagesForAnyPayload) {
   std::vector<Entry> entries;
   std::apply(
       [&entries](auto... message) {
-        (entries.push_back(
-             {decltype(message)::kId, decltype(message)::kE2eDataId, decltype(message)::kDlc}),
-         ...);
+        (entries.push_back({decltype(message)::kId, decltype(message)::kE2eDataId, decltype(message)::kDlc}), ...);
       },
       hal::protocol::MessageTypes{});
   const std::array<std::uint8_t, 8> zeros{};
@@ -133,8 +129,7 @@ TEST(E2eCrc, IsLinearSoDataIdsSeparateMessagesForAnyPayload) {
 
   // A peer built from another protocol major version (top nibble of the data ID) fails too.
   for (unsigned major = 2; major < 16; ++major) {
-    const auto difference =
-        static_cast<std::uint16_t>((major ^ hal::protocol::kProtocolMajorVersion) << 12U);
+    const auto difference = static_cast<std::uint16_t>((major ^ hal::protocol::kProtocolMajorVersion) << 12U);
     EXPECT_NE(e2e_crc(difference, zeros), 0U) << "major version " << major;
   }
 }

@@ -1,10 +1,9 @@
 // E2eReceiver: the decision table of e2e_receiver.hpp, row by row, with every outcome counted.
 #include "hal/protocol/e2e_receiver.hpp"
 
-#include <gtest/gtest.h>
-
 #include <array>
 #include <cstdint>
+#include <gtest/gtest.h>
 #include <span>
 #include <vector>
 
@@ -38,8 +37,7 @@ E2eReceiver receiver(std::uint8_t max_delta_counter = 1, std::uint64_t timeout_t
 /// Counters as one comparable list: ok, ok_some_lost, initial, repeated, wrong_sequence,
 /// bad_crc, wrong_length, lost_frames.
 std::vector<std::uint32_t> all(const E2eCounters& c) {
-  return {c.ok,      c.ok_some_lost, c.initial,    c.repeated, c.wrong_sequence,
-          c.bad_crc, c.wrong_length, c.lost_frames};
+  return {c.ok, c.ok_some_lost, c.initial, c.repeated, c.wrong_sequence, c.bad_crc, c.wrong_length, c.lost_frames};
 }
 
 TEST(E2eReceiver, FirstGoodFrameIsInitialAndTheNextInSequenceOk) {
@@ -129,10 +127,8 @@ TEST(E2eReceiver, WrongLengthIsRejectedBeforeAnythingElse) {
   const auto good = frame(0);
   std::array<std::uint8_t, 8> longer{};
   std::copy(good.begin(), good.end(), longer.begin());
-  EXPECT_EQ(rx.check(std::span<const std::uint8_t>(good).first(kDlc - 1U), 0),
-            E2eStatus::wrong_length);
-  EXPECT_EQ(rx.check(std::span<const std::uint8_t>(longer).first(kDlc + 1U), 0),
-            E2eStatus::wrong_length);
+  EXPECT_EQ(rx.check(std::span<const std::uint8_t>(good).first(kDlc - 1U), 0), E2eStatus::wrong_length);
+  EXPECT_EQ(rx.check(std::span<const std::uint8_t>(longer).first(kDlc + 1U), 0), E2eStatus::wrong_length);
   EXPECT_EQ(rx.check({}, 0), E2eStatus::wrong_length);
   EXPECT_EQ(all(rx.counters()), (std::vector<std::uint32_t>{0, 0, 0, 0, 0, 0, 3, 0}));
   EXPECT_EQ(rx.counters().rejected(), 3U);
@@ -166,12 +162,10 @@ TEST(E2eReceiver, RejectedFramesDoNotKeepASenderAlive) {
     EXPECT_EQ(stuck.timed_out(tick), tick > 3U) << "tick " << tick;
   }
   for (std::uint64_t tick = 1; tick <= 3; ++tick) {
-    EXPECT_EQ(jumping.check(frame(static_cast<std::uint8_t>(5U + 2U * tick)), tick),
-              E2eStatus::wrong_sequence);
+    EXPECT_EQ(jumping.check(frame(static_cast<std::uint8_t>(5U + 2U * tick)), tick), E2eStatus::wrong_sequence);
   }
   EXPECT_TRUE(jumping.timed_out(4));
-  EXPECT_EQ(jumping.check(frame(0), 4), E2eStatus::initial)
-      << "once timed out, the next good frame resynchronises";
+  EXPECT_EQ(jumping.check(frame(0), 4), E2eStatus::initial) << "once timed out, the next good frame resynchronises";
   EXPECT_EQ(stuck.counters().repeated, 10U);
   EXPECT_EQ(stuck.counters().bad_crc, 10U);
   EXPECT_EQ(jumping.counters().wrong_sequence, 3U);

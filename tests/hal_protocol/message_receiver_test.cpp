@@ -1,9 +1,8 @@
 // MessageReceiver: E2E check and DBC range check in one call, every outcome counted.
 #include "hal/protocol/message_receiver.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cstdint>
+#include <gtest/gtest.h>
 #include <span>
 #include <string>
 
@@ -34,12 +33,10 @@ EncoderBoomArm angles(double theta2_rad, double theta3_rad) {
 hal_protocol_test::Frame frame_with_theta2_raw(std::int64_t raw, std::uint8_t counter) {
   static const hal_protocol_test::DbcFile dbc = hal_protocol_test::read_dbc(EXCAVATOR_DBC_PATH);
   const hal_protocol_test::DbcMessage& message = *dbc.message("EncoderBoomArm");
-  hal_protocol_test::Frame frame =
-      hal_protocol_test::reference_frame(message, {0, 150000}, counter);
+  hal_protocol_test::Frame frame = hal_protocol_test::reference_frame(message, {0, 150000}, counter);
   hal_protocol_test::put_raw(frame, *message.signal("Theta2"), raw);
-  frame[0] =
-      hal::protocol::e2e_crc(EncoderBoomArm::kE2eDataId,
-                             std::span<const std::uint8_t>(frame.data(), EncoderBoomArm::kDlc));
+  frame[0] = hal::protocol::e2e_crc(EncoderBoomArm::kE2eDataId,
+                                    std::span<const std::uint8_t>(frame.data(), EncoderBoomArm::kDlc));
   return frame;
 }
 
@@ -67,8 +64,7 @@ TEST(MessageReceiver, ValueBeyondItsLimitsPassesE2eButIsNotUsable) {
   ASSERT_TRUE(rx.receive(pack(angles(0.2, -1.5), 0).payload(), 0).usable());
   // Theta2's limits are +-1.2 rad = raw +-120000; the 18-bit field reaches +-131071.
   const auto beyond = frame_with_theta2_raw(120001, 1);
-  const auto received =
-      rx.receive(std::span<const std::uint8_t>(beyond.data(), EncoderBoomArm::kDlc), 1);
+  const auto received = rx.receive(std::span<const std::uint8_t>(beyond.data(), EncoderBoomArm::kDlc), 1);
   EXPECT_EQ(received.e2e, E2eStatus::ok);
   EXPECT_EQ(received.codec.status, CodecStatus::out_of_range);
   EXPECT_EQ(received.codec.signal_mask, 1U) << "Theta2 is payload signal 0";
@@ -78,8 +74,7 @@ TEST(MessageReceiver, ValueBeyondItsLimitsPassesE2eButIsNotUsable) {
   EXPECT_EQ(rx.rejected_frames(), 1U);
 
   const auto at_limit = frame_with_theta2_raw(-120000, 2);
-  EXPECT_TRUE(
-      rx.receive(std::span<const std::uint8_t>(at_limit.data(), EncoderBoomArm::kDlc), 2).usable());
+  EXPECT_TRUE(rx.receive(std::span<const std::uint8_t>(at_limit.data(), EncoderBoomArm::kDlc), 2).usable());
 }
 
 TEST(MessageReceiver, E2eRejectionsAreNotDecodedAndAreCounted) {

@@ -1,13 +1,12 @@
 // The protocol library allocates nothing: pack, unpack, the E2E CRC and the receivers run in
 // the 1 ms loop, where the firmware must not touch the heap after initialisation.
-#include <gtest/gtest.h>
-
 #include <cstdint>
+#include <gtest/gtest.h>
 #include <tuple>
 
+#include "hal/os/allocation_counter.hpp"
 #include "hal/protocol/excavator_messages.hpp"
 #include "hal/protocol/message_receiver.hpp"
-#include "hal/os/allocation_counter.hpp"
 
 namespace {
 
@@ -35,9 +34,8 @@ TEST(ProtocolAllocations, PackUnpackAndReceiveAllocateNothing) {
   ASSERT_TRUE(hal::os::heap_allocations_counted()) << "allocation counter not linked in";
   constexpr std::uint64_t kTicks = 2000;
   const std::uint64_t before = hal::os::heap_allocations();
-  const std::uint32_t usable =
-      std::apply([](auto... message) { return (exercise<decltype(message)>(kTicks) + ...); },
-                 hal::protocol::MessageTypes{});
+  const std::uint32_t usable = std::apply([](auto... message) { return (exercise<decltype(message)>(kTicks) + ...); },
+                                          hal::protocol::MessageTypes{});
   const std::uint64_t after = hal::os::heap_allocations();
   EXPECT_EQ(after - before, 0U) << "heap allocations in the protocol's hot path";
   EXPECT_EQ(usable, kTicks * std::tuple_size_v<hal::protocol::MessageTypes>)

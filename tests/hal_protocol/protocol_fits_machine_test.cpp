@@ -1,14 +1,13 @@
-// The DBC's resolutions and limits against what issue 3 demands and what the configured machine
+// The DBC's resolutions and limits against what the controller needs and what the configured machine
 // (config/default.toml) can produce: a protocol that clamps a real joint angle or a real
 // cylinder force would turn normal operation into faults.
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <optional>
 
+#include "firmware/config/config_file.hpp"
 #include "firmware/model/hydraulic_cylinders.hpp"
 #include "hal/protocol/excavator_messages.hpp"
-#include "firmware/config/config_file.hpp"
 
 namespace {
 
@@ -20,11 +19,10 @@ using hal::protocol::SignalInfo;
 
 // Index of each joint's encoder signal: theta2 and theta3 in EncoderBoomArm, theta4 alone.
 const SignalInfo& encoder_signal(int joint) {
-  return joint < 2 ? EncoderBoomArm::kSignals[static_cast<std::size_t>(joint)]
-                   : EncoderBucket::kSignals[0];
+  return joint < 2 ? EncoderBoomArm::kSignals[static_cast<std::size_t>(joint)] : EncoderBucket::kSignals[0];
 }
 
-TEST(ProtocolFitsMachine, ResolutionsAndRangesMeetIssue3) {
+TEST(ProtocolFitsMachine, ResolutionsAndRangesCarryEveryRealValue) {
   for (int joint = 0; joint < 3; ++joint) {
     EXPECT_LE(encoder_signal(joint).scale, 1e-5) << encoder_signal(joint).name;
   }
@@ -66,11 +64,9 @@ TEST(ProtocolFitsMachine, PhysicalSignalsHaveFieldRoomBeyondTheirLimits) {
   // A raw value beyond [min|max] must be representable in the field, or a receiver could never
   // see (and fault on) an out-of-range value: every scaled signal keeps spare codes both sides.
   auto check = [](const SignalInfo& signal) {
-    const double field_min_raw =
-        signal.is_signed ? -std::ldexp(1.0, static_cast<int>(signal.length) - 1) : 0.0;
-    const double field_max_raw = signal.is_signed
-                                     ? std::ldexp(1.0, static_cast<int>(signal.length) - 1) - 1.0
-                                     : std::ldexp(1.0, static_cast<int>(signal.length)) - 1.0;
+    const double field_min_raw = signal.is_signed ? -std::ldexp(1.0, static_cast<int>(signal.length) - 1) : 0.0;
+    const double field_max_raw = signal.is_signed ? std::ldexp(1.0, static_cast<int>(signal.length) - 1) - 1.0
+                                                  : std::ldexp(1.0, static_cast<int>(signal.length)) - 1.0;
     const double raw_min = std::round((signal.minimum - signal.offset) / signal.scale);
     const double raw_max = std::round((signal.maximum - signal.offset) / signal.scale);
     EXPECT_GT(raw_min, field_min_raw) << signal.name;

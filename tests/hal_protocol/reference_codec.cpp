@@ -87,8 +87,7 @@ std::uint8_t reference_crc8_sae_j1850(std::span<const std::uint8_t> data) {
   return static_cast<std::uint8_t>(crc8_bitwise(0xFFU, data) ^ 0xFFU);
 }
 
-Frame reference_frame(const DbcMessage& message, const std::vector<std::int64_t>& payload_raws,
-                      std::uint8_t counter) {
+Frame reference_frame(const DbcMessage& message, const std::vector<std::int64_t>& payload_raws, std::uint8_t counter) {
   Frame frame{};
   const std::vector<const DbcSignal*> payload = message.payload();
   if (payload.size() != payload_raws.size()) {

@@ -13,25 +13,27 @@ Cases: lockstep-homogeneous, lockstep-bilayered   (equal to excavator-sim to 1e-
 """
 import argparse
 import csv
+import io
 import json
 import os
-import re
 import shutil
 import socket
 import struct
 import subprocess
 import sys
 import time
+import tomllib
 
 ROOT = os.path.realpath(os.path.join(os.path.dirname(__file__), "..", ".."))
 RUN_ON_BUS = os.path.join(ROOT, "tools", "hil", "run-on-bus")
-PAPER = {"homogeneous": [1.0825e-4, 6.2551e-4, 7.5729e-5], "bilayered": [6.8592e-5, 5.9203e-4, 7.2126e-5]}
+# The paper's ||e_i||_2/N per soil, from the one file that holds them.
+with open(os.path.join(ROOT, "tools", "common", "paper_reference.toml"), "rb") as _paper:
+    PAPER = tomllib.load(_paper)["error_norm_over_n_rad"]
 SUMMARY_KEYS = ["scenario", "samples", "sample_period_s", "subinterval_s", "reduced_model",
                 "error_norm_over_n_rad", "paper_error_norm_over_n_rad", "max_abs_error_rad",
                 "max_tip_error_m", "soil_volume_m3", "max_abs_cylinder_force_N",
                 "heap_allocations_in_loop", "loop"]
 LOOP_KEYS = ["ticks", "wakeup_latency_us", "compute_us", "subinterval_overruns", "sample_deadline_misses"]
-CANDUMP_LINE = re.compile(r"^\(\d{10}\.\d{6}\) vcan0 [0-9A-F]{3}#(?:[0-9A-F]{2}){0,8}$")
 IFACE = os.environ.get("VCAN_SANDBOX_IFACE", "vcan0")
 
 
@@ -71,7 +73,7 @@ def load(path):
 
 def check_summary(summary, scenario):
     check(list(summary) == SUMMARY_KEYS, "summary.json has excavator-sim's keys plus 'loop', in order")
-    check(list(summary["loop"]) == LOOP_KEYS, "the loop object has exactly the issue's keys")
+    check(list(summary["loop"]) == LOOP_KEYS, "the loop object has exactly the documented keys (docs/RUNTIME.md)")
     for key in ("wakeup_latency_us", "compute_us"):
         check(list(summary["loop"][key]) == ["p50", "p99", "max"], f"loop.{key} has p50, p99, max")
     errors = summary["error_norm_over_n_rad"]
@@ -80,20 +82,44 @@ def check_summary(summary, scenario):
     check(summary["heap_allocations_in_loop"] == 0, "no heap allocation in the controller's loop")
 
 
-def check_bus_log(out, mode):
+def trace(args, command, path, *options):
+    """Output of `excavator-trace COMMAND PATH`: bus logs are read through the project's one
+    reader of the candump log format, never parsed here."""
+    result = subprocess.run([os.path.join(args.bin, "excavator-trace"), command, path, *options],
+                            capture_output=True, text=True, check=False)
+    if result.returncode != 0:
+        raise Failure(f"excavator-trace {command} {path} exits {result.returncode}: {result.stderr.strip()}")
+    return result.stdout
+
+
+def bus_frames(args, out):
+    """The frames of OUT/bus.log, one dict per frame (excavator-trace frames: t_s, iface, id_hex,
+    kind, flags, dlc, len, data_hex, direction, wire_bits)."""
+    return list(csv.DictReader(io.StringIO(trace(args, "frames", os.path.join(out, "bus.log")))))
+
+
+def check_bus_log(args, out, mode):
     path = os.path.join(out, "bus.log")
     with open(path) as f:
-        lines = f.read().splitlines()
-    bad = [line for line in lines if not CANDUMP_LINE.match(line)]
-    check(not bad, f"all {len(lines)} lines of bus.log are candump -L lines" + (f" (first bad: {bad[0]!r})" if bad else ""))
-    ids = {line.split()[2].split("#")[0] for line in lines}
-    expected = {"100", "181", "182", "183", "710", "711"} | ({"080"} if mode == "lockstep" else set())
+        text = f.read()
+    check(trace(args, "log", path) == text, "bus.log is candump -L's exact text (written back byte for byte)")
+    frames = bus_frames(args, out)
+    other = [f for f in frames if (f["iface"], f["kind"], f["flags"], f["direction"]) != (IFACE, "data", "", "")]
+    check(not other, f"all {len(frames)} frames of bus.log are classical 11-bit data frames on {IFACE}"
+                     + (f" (first other: {other[0]})" if other else ""))
+    ids = {f["id_hex"] for f in frames}
+    expected = {"0x100", "0x181", "0x182", "0x183", "0x710", "0x711"} | ({"0x080"} if mode == "lockstep" else set())
     check(expected <= ids, f"every message of the {mode} mode is on the bus ({sorted(ids)})")
     if mode == "realtime":
-        check("080" not in ids, "no SYNC frame in real-time mode")
-    stamps = [float(line[1:18]) for line in lines]
+        check("0x080" not in ids, "no SYNC frame in real-time mode")
+    stamps = [int(f["t_s"].replace(".", "")) for f in frames]  # exact microseconds
     check(all(a <= b for a, b in zip(stamps, stamps[1:])), "timestamps never go backwards")
-    return lines
+    by_id = json.loads(trace(args, "stats", path, "--json"))["by_id"]
+    check(all(row["crc_failures"] == 0 and row["e2e"]["wrong_length"] == 0 for row in by_id.values() if row["e2e"]),
+          "every frame on the bus has its E2E CRC and its DBC length (excavator-trace stats)")
+    gaps = {key: row["counter_gaps"] for key, row in by_id.items() if row["counter_gaps"]}
+    print(f"  note: alive-counter gaps on the bus: {gaps or 'none'}")
+    return frames
 
 
 def case_lockstep(args, scenario):
@@ -101,9 +127,9 @@ def case_lockstep(args, scenario):
     run_dig(args, out, "lockstep", scenario)
     summary = report(args, out, "lockstep", scenario)
     check_summary(summary, scenario)
-    lines = check_bus_log(out, "lockstep")
+    frames = check_bus_log(args, out, "lockstep")
     # 2191 subintervals of 3 sensor frames and one SYNC each, commands every 10: ~9000 frames.
-    check(len(lines) >= 4 * 2190, f"bus.log holds the whole dig ({len(lines)} frames)")
+    check(len(frames) >= 4 * 2190, f"bus.log holds the whole dig ({len(frames)} frames)")
     sim_out = os.path.join(args.work, f"sim-{scenario}")
     status = subprocess.call([os.path.join(args.bin, "excavator-sim"), "--scenario", scenario, "--out", sim_out, "--quiet"])
     check(status == 0, "excavator-sim runs the same dig in one process")
@@ -125,7 +151,7 @@ def case_realtime(args, scenario):
     run_dig(args, out, "realtime", scenario)
     summary = report(args, out, "realtime", scenario)
     check_summary(summary, scenario)
-    check_bus_log(out, "realtime")
+    check_bus_log(args, out, "realtime")
     loop = summary["loop"]
     check(loop["sample_deadline_misses"] == 0, "no control output was sent later than its 0.01 s sample")
     print(f"  note: {loop['subinterval_overruns']} subinterval overruns (reported, not failed), wake-up latency "
@@ -147,8 +173,8 @@ def case_kill_plant(args):
     on_schedule = gap - c["fault_catch_up_ticks"]
     check(on_schedule <= 3, f"safe hold by its third tick without sensor frames ({on_schedule} on-schedule ticks, "
                             f"{c['fault_catch_up_ticks']} caught-up ticks in between)")
-    lines = check_bus_log(out, "realtime")
-    commands_on_bus = sum(1 for l in lines if " vcan0 100#" in l)  # noqa: E741
+    frames = check_bus_log(args, out, "realtime")
+    commands_on_bus = sum(1 for f in frames if f["id_hex"] == "0x100")
     check(commands_on_bus > 20, f"the dig was under way when the plant died ({commands_on_bus} commands)")
     with open(os.path.join(out, "controller_samples.csv")) as f:
         logged = list(csv.DictReader(f))
@@ -172,8 +198,9 @@ def case_kill_controller(args):
     # time and do not count; the ones it lived on schedule must be at most 20.
     check(on_schedule <= 20, f"valves closed {on_schedule} on-schedule subintervals after the last command (<= 20; "
                              f"{steps} in all, {steps - on_schedule} of them caught up after a stall)")
-    lines = check_bus_log(out, "realtime")
-    locked = [l for l in lines if " vcan0 711#" in l and int(l.split("#")[1][3], 16) == 2]  # noqa: E741
+    check_bus_log(args, out, "realtime")
+    decoded = csv.DictReader(io.StringIO(trace(args, "decode", os.path.join(out, "bus.log"), "--csv", "--id", "711")))
+    locked = [r for r in decoded if r["signal"] == "PlantState" and r["value"] == "2"]  # PlantState locked
     check(len(locked) > 0, "the plant said so on the bus (PlantStatus state locked)")
 
 

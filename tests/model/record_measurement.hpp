@@ -2,9 +2,8 @@
 /// A measured figure of a test, recorded as a property of the running test (so it appears in
 /// the ctest/GoogleTest XML report) and printed, with enough digits to be quoted in the docs.
 #include <cstdio>
-#include <string>
-
 #include <gtest/gtest.h>
+#include <string>
 
 namespace excavator::testing {
 

@@ -1,7 +1,8 @@
 #pragma once
 /// The reference excavator of every model and control unit test: the default configuration
 /// (config/default.toml, embedded in the build), loaded once per test binary. The values the
-/// tests compare against are written out by hand in each test from issue #2's table, so a
+/// tests compare against are written out by hand in each test from the reference machine's
+/// values (the "reference" keys of config/default.toml, docs/MODEL.md), so a
 /// wrong default in the TOML file is caught rather than silently reused as the expectation.
 #include <optional>
 

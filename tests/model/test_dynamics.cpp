@@ -1,13 +1,12 @@
 // The rigid-body terms of Eq. (2), D(θ), C(θ, θ̇), G(θ) and β, of the default excavator,
 // against an independent formulation (the links' centres of mass, differentiated numerically),
 // the Lagrangian identities they must satisfy, and hand-computed static torques.
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <vector>
-
-#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <vector>
 
 #include "firmware/model/dynamics.hpp"
 #include "tests/model/record_measurement.hpp"
@@ -271,7 +270,7 @@ TEST(Dynamics, GravityTorqueIsTheGradientOfThePotentialEnergy) {
 
 TEST(Dynamics, GravityTorqueOfTheLevelChainIsHandComputed) {
   // θ = 0: every link horizontal, so each joint carries g·Σ m·(horizontal lever) of the links
-  // beyond it (issue #2's masses and centre-of-mass offsets):
+  // beyond it (the reference machine's masses and centre-of-mass offsets):
   //   joint 4: 9.81·432·0.60                                   =   2 542.75 N·m
   //   joint 3: 9.81·(735·1.00 + 432·(2.59 + 0.60))             =  20 729.31 N·m
   //   joint 2: 9.81·(1566·2.58 + 735·6.16 + 432·(7.75 + 0.60)) = 119 437.53 N·m

@@ -5,7 +5,6 @@
 // must conserve T + V − Fᵀ·L(θ) likewise, which also ties Γ = dL/dθ to the work the cylinders do.
 #include <algorithm>
 #include <cmath>
-
 #include <gtest/gtest.h>
 
 #include "firmware/model/dynamics.hpp"

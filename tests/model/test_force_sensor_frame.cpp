@@ -1,9 +1,8 @@
 // The bucket force sensor's frame: base-frame tip force ↔ sensor (F_t, F_n) at bucket angle θ234,
 // with the resistance axis opposite the cutting direction θ234 − offset (0.5 rad by default).
 #include <cmath>
-#include <numbers>
-
 #include <gtest/gtest.h>
+#include <numbers>
 
 #include "firmware/config/dig_configuration.hpp"
 #include "firmware/model/force_sensor_frame.hpp"

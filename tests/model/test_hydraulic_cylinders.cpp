@@ -1,12 +1,11 @@
 // Hydraulic cylinders of the default excavator: Γ(θ) = diag(dLᵢ/dθᵢ) against finite differences
-// of the cylinder lengths, Γ invertible over the whole joint box, the force limits of issue #2's
+// of the cylinder lengths, Γ invertible over the whole joint box, the force limits of the reference
 // bores and rods at 350 bar, and saturation at those limits.
 #include <algorithm>
 #include <cmath>
+#include <gtest/gtest.h>
 #include <numbers>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "firmware/model/hydraulic_cylinders.hpp"
 #include "tests/model/record_measurement.hpp"
@@ -26,7 +25,7 @@ double grid_point(double lower, double upper, int i, int n) {
 
 // ---- Force limits ----
 
-// Issue #2: 350 bar; boom 2 × Ø120/Ø85 mm, arm Ø140/Ø100 mm, bucket Ø120/Ø85 mm. By hand:
+// Reference machine: 350 bar; boom 2 × Ø120/Ø85 mm, arm Ø140/Ø100 mm, bucket Ø120/Ø85 mm. By hand:
 //   piston Ø120: π/4·0.120² = 0.0113097 m²,  annulus Ø120/Ø85: π/4·(0.120² − 0.085²) = 0.0056352 m²
 //   piston Ø140: π/4·0.140² = 0.0153938 m²,  annulus Ø140/Ø100: π/4·(0.140² − 0.100²) = 0.0075398 m²
 // times 35·10⁶ Pa (and × 2 for the boom's pair):

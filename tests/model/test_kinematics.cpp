@@ -3,11 +3,10 @@
 // the FK/IK round trip over the joint box.
 #include <algorithm>
 #include <cmath>
+#include <gtest/gtest.h>
 #include <limits>
 #include <numbers>
 #include <utility>
-
-#include <gtest/gtest.h>
 
 #include "firmware/model/inverse_kinematics.hpp"
 #include "firmware/model/kinematics.hpp"
@@ -22,7 +21,7 @@ using testing::reference_excavator;
 
 constexpr double kPi = std::numbers::pi;
 
-// Issue #2's link lengths, written out so a wrong default file cannot hide behind itself.
+// The reference machine's link lengths, written out so a wrong default file cannot hide behind itself.
 constexpr double kA1_m = 0.25;
 constexpr double kA2_m = 5.16;
 constexpr double kA3_m = 2.59;
@@ -204,7 +203,7 @@ TEST(InverseKinematics, PoseOutsideEachJointLimitIsReportedWithTheJointAndNoNaN)
 
 TEST(JointLimits, InclusiveBoundsAndTheFirstViolatedJoint) {
   const JointLimits& lim = reference_excavator().joint_limits;
-  // Issue #2's ranges.
+  // The reference machine's ranges.
   EXPECT_EQ(lim.lower_rad, JointVector(-1.0, -2.7, -2.8));
   EXPECT_EQ(lim.upper_rad, JointVector(1.0, -0.4, 0.5));
   int violated = -1;

@@ -1,9 +1,8 @@
 // Soil reaction, Eq. (3) of the paper, F_load = k_s·b·h + μ·N + ε·(1 + Vs/Vb)·b·h·ΣΔx, with
-// issue #2's silty clay (k_s = 1.2e5 N/m², μ = 0.4, ε = 6.0e4 N/m³, ρ = 1800 kg/m³), its lower
+// the reference silty clay (k_s = 1.2e5 N/m², μ = 0.4, ε = 6.0e4 N/m³, ρ = 1800 kg/m³), its lower
 // layer (2.4e5, 0.5, 9.0e4, 1900) below 0.20 m, a 1.0 m wide 0.9 m³ bucket and the surface at
 // z = −1.50 m. Each term is checked alone and hand-computed.
 #include <cmath>
-
 #include <gtest/gtest.h>
 
 #include "firmware/config/dig_configuration.hpp"

@@ -1,12 +1,11 @@
 #pragma once
 /// The digging strokes the system tests look at: the default configuration (config/default.toml,
-/// the hypothetical excavator), one of the paper's scenarios, and the controller's full or
+/// the reference hypothetical excavator), one of the paper's scenarios, and the controller's full or
 /// reduced (C ≡ 0) model, switched exactly as `excavator-sim --reduced-model` switches it.
+#include <gtest/gtest.h>
 #include <ostream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "firmware/config/dig_configuration.hpp"
 #include "firmware/model/dynamics.hpp"

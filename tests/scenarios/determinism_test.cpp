@@ -1,10 +1,9 @@
 // The same configuration gives the same stroke bit for bit: the simulation is the reference that
 // HIL runs and recorded traces are compared against, so any hidden state, uninitialised value or
 // unseeded randomness must show up here as a differing bit.
-#include <gtest/gtest.h>
-
 #include <bit>
 #include <cstdint>
+#include <gtest/gtest.h>
 #include <vector>
 
 #include "tests/scenarios/simulated_dig.hpp"

@@ -9,9 +9,8 @@
 #error "this test needs assertions: Eigen reports a forbidden allocation through eigen_assert"
 #endif
 
-#include <gtest/gtest.h>
-
 #include <Eigen/Core>
+#include <gtest/gtest.h>
 
 #include "tests/scenarios/default_dig.hpp"
 #include "tests/scenarios/dig_loop.hpp"

@@ -1,9 +1,8 @@
 // The free scenario moves the bucket along the same path with no soil at all: the plant feels no
 // force, the controller expects none, and nothing is ever cut, although the tip passes through
 // where the soil would be.
-#include <gtest/gtest.h>
-
 #include <algorithm>
+#include <gtest/gtest.h>
 
 #include "tests/scenarios/simulated_dig.hpp"
 
@@ -27,7 +26,7 @@ TEST_P(FreeMotion, NoSoilForceIsFeltOrExpected) {
     EXPECT_EQ(r.force_d_N.x(), 0.0) << "row " << k;
     EXPECT_EQ(r.force_d_N.y(), 0.0) << "row " << k;
     EXPECT_EQ(r.soil_volume_m3, 0.0) << "row " << k;
-    EXPECT_EQ(r.bucket_mass_kg, 432.0) << "row " << k << ": the empty bucket of the issue";
+    EXPECT_EQ(r.bucket_mass_kg, 432.0) << "row " << k << ": the empty bucket of the reference machine";
     EXPECT_EQ(r.bucket_mass_d_kg, 432.0) << "row " << k;
   }
   EXPECT_EQ(run_.summary.soil_volume_m3, 0.0);

@@ -2,11 +2,10 @@
 // tip positions are Eq. (1) of the logged angles, tau_ff is the bracket of Eq. (7) on the plan,
 // tau is Γ(θ)·f of the logged cylinder forces, and the summary's ‖e_i‖₂/N is what the rows give.
 // Every stroke of the default configuration is checked: three soils, full and reduced model.
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <gtest/gtest.h>
 #include <memory>
 
 #include "firmware/control/desired_trajectory.hpp"
@@ -24,7 +23,7 @@ using model::PlaneVector;
 constexpr double kSamplePeriod_s = 0.01;
 constexpr std::size_t kSamples = 200;
 
-// Eq. (1) of the paper with the link lengths typed in (a1, a2, a3, a4), so the check does
+// Eq. (1) of the paper with the reference machine's link lengths typed in (a1, a2, a3, a4), so the check does
 // not reuse the kinematics code under test.
 PlaneVector tip_by_equation_1_m(const JointVector& theta_rad) {
   constexpr double a1 = 0.25, a2 = 5.16, a3 = 2.59, a4 = 1.33;
@@ -44,10 +43,9 @@ class LoggedColumns : public ::testing::TestWithParam<DigCase> {
     config_ = configuration_for(GetParam().controller_model);
     run_ = run_default_dig(GetParam());
     plan_ = std::make_unique<control::DesiredTrajectory>();
-    const control::TrajectoryBuild build =
-        control::build_desired_trajectory(config_.nominal, config_.trajectory,
-                                          config::expected_soil(config_, GetParam().scenario),
-                                          config_.timing.sample_period_s, *plan_);
+    const control::TrajectoryBuild build = control::build_desired_trajectory(
+        config_.nominal, config_.trajectory, config::expected_soil(config_, GetParam().scenario),
+        config_.timing.sample_period_s, *plan_);
     ASSERT_EQ(build.status, control::TrajectoryStatus::ok);
     ASSERT_EQ(run_.rows.size(), kSamples) << "one row per control sample of the 2.00 s stroke";
   }
@@ -101,11 +99,11 @@ TEST_P(LoggedColumns, FeedforwardTorqueIsInverseDynamicsOfThePlanPlusTheExpected
     const double payload_kg = plan_->at(k).expected_payload_kg;
     EXPECT_EQ(r.bucket_mass_d_kg, config_.nominal.bucket.mass_kg + payload_kg) << "row " << k;
     // Eq. (7)'s bracket: D·θ̈d + C·θ̇d + G + β·θ̇d on the plan, plus F_load^d = −Jᵀ(θd)·f^d.
-    const JointVector expected_load_Nm = -(model::tip_jacobian(config_.nominal, r.theta_d_rad).transpose() * r.force_d_N);
-    const JointVector expected =
-        model::inverse_dynamics_Nm(config_.nominal, r.theta_d_rad, r.dtheta_d_rad_s, r.ddtheta_d_rad_s2, payload_kg,
-                                   controller_model) +
-        expected_load_Nm;
+    const JointVector expected_load_Nm =
+        -(model::tip_jacobian(config_.nominal, r.theta_d_rad).transpose() * r.force_d_N);
+    const JointVector expected = model::inverse_dynamics_Nm(config_.nominal, r.theta_d_rad, r.dtheta_d_rad_s,
+                                                            r.ddtheta_d_rad_s2, payload_kg, controller_model) +
+                                 expected_load_Nm;
     EXPECT_LE((r.tau_ff_Nm - expected).cwiseAbs().maxCoeff(), torque_tolerance_Nm(expected))
         << "row " << k << ": tau_ff = " << r.tau_ff_Nm.transpose() << ", inverse dynamics of the plan gives "
         << expected.transpose();

@@ -1,10 +1,9 @@
 // Along the default digs the machine stays inside what it physically can do: every joint inside
 // its limits, every cylinder force inside what 350 bar on its bore or annulus gives, and the soil
-// in the bucket between empty and the bucket's 0.9 m³. Limits are the numbers, typed in.
-#include <gtest/gtest.h>
-
+// in the bucket between empty and the bucket's 0.9 m³. Limits are the reference machine's numbers, typed in.
 #include <algorithm>
 #include <cmath>
+#include <gtest/gtest.h>
 #include <numbers>
 
 #include "tests/scenarios/simulated_dig.hpp"
@@ -57,8 +56,8 @@ TEST_P(PhysicalLimits, EveryJointStaysInsideItsLimitsPlannedAndActual) {
           << "row " << k << ": " << joints[i] << " = " << r.theta_rad(i) << " rad outside [" << limit.lower << ", "
           << limit.upper << "]";
       EXPECT_TRUE(r.theta_d_rad(i) > limit.lower && r.theta_d_rad(i) < limit.upper)
-          << "row " << k << ": " << joints[i] << "_d = " << r.theta_d_rad(i) << " rad outside [" << limit.lower
-          << ", " << limit.upper << "]";
+          << "row " << k << ": " << joints[i] << "_d = " << r.theta_d_rad(i) << " rad outside [" << limit.lower << ", "
+          << limit.upper << "]";
     }
   }
   EXPECT_EQ(run_.end_stop_hits, 0U) << "subintervals in which the plant held a joint on an end stop";

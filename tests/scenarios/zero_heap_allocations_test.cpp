@@ -1,15 +1,14 @@
-// After initialisation a whole dig allocates nothing (issue #2, §4): this binary links the
+// After initialisation a whole dig allocates nothing (docs/RUNTIME.md): this binary links the
 // allocation counter, which replaces the global operator new family and malloc/calloc/realloc,
 // and compares the process-wide count before and after the loop.
-#include <gtest/gtest.h>
-
 #include <cstdint>
 #include <cstdlib>
+#include <gtest/gtest.h>
 #include <new>
 
+#include "hal/os/allocation_counter.hpp"
 #include "tests/scenarios/dig_loop.hpp"
 #include "tests/scenarios/simulated_dig.hpp"
-#include "hal/os/allocation_counter.hpp"
 
 namespace excavator::scenario_tests {
 namespace {

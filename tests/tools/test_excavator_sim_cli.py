@@ -4,8 +4,9 @@ for a bad configuration file, the files --out writes and the printed table.
 
 The program is run as a subprocess; its path comes from $EXCAVATOR_SIM (set by
 tests/tools/CMakeLists.txt to $<TARGET_FILE:excavator-sim>). Expected values are
-the issue's (#2, section 6) and the paper's, typed in here, not read from the
-program's sources.
+the output format's (keys and columns), typed in here, and the paper's, read from
+tools/common/paper_reference.toml (where they are typed in once), not from the
+program's sources or output.
 """
 
 import csv
@@ -15,11 +16,13 @@ import os
 import re
 import subprocess
 import tempfile
+import tomllib
 import unittest
 
 SIM = os.environ.get("EXCAVATOR_SIM")
 
-# Issue #2, section 6: the keys of summary.json and the columns of trajectory.csv, exactly.
+# The keys of summary.json and the columns of trajectory.csv, exactly, in order: the output
+# format that users' scripts and tools/plot rely on.
 SUMMARY_KEYS = [
     "scenario", "samples", "sample_period_s", "subinterval_s", "reduced_model",
     "error_norm_over_n_rad", "paper_error_norm_over_n_rad", "max_abs_error_rad",
@@ -34,11 +37,14 @@ CSV_COLUMNS = [
     "tau2", "tau3", "tau4", "f_boom", "f_arm", "f_bucket", "soil_volume",
     "bucket_mass", "bucket_mass_d",
 ]
-PAPER_NORMS = {
-    "homogeneous": [1.0825e-4, 6.2551e-4, 7.5729e-5],
-    "bilayered": [6.8592e-5, 5.9203e-4, 7.2126e-5],
-}
-SAMPLES = 200          # N: 2.00 s at 0.01 s
+# The paper's table (||e_i||_2/N per soil, and N = 200 samples: 2.00 s at 0.01 s), read with
+# tomllib from the one file that holds it, not from the program under test.
+PAPER_REFERENCE = os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, os.pardir,
+                               "tools", "common", "paper_reference.toml")
+with open(PAPER_REFERENCE, "rb") as _f:
+    _PAPER = tomllib.load(_f)
+PAPER_NORMS = _PAPER["error_norm_over_n_rad"]
+SAMPLES = _PAPER["samples"]  # N
 SAMPLE_PERIOD_S = 0.01
 BUCKET_VOLUME_M3 = 0.9
 
@@ -302,7 +308,7 @@ class OutputFiles(SimTestCase):
             self.assertAlmostEqual(values[0], k * SAMPLE_PERIOD_S, places=12, msg=f"row {k}")
 
     def test_trajectory_starts_on_the_papers_path(self):
-        # Figure 4 / issue #2 section 3: the stroke begins at (6.50, -1.50), at rest on the plan.
+        # Figure 4 and config/default.toml [trajectory]: the stroke begins at (6.50, -1.50), at rest on the plan.
         _, rows = self.run_out()
         header, first = rows[0], [float(v) for v in rows[1]]
         self.assertAlmostEqual(first[header.index("x_tip_d")], 6.50, places=12)
@@ -387,7 +393,7 @@ class PrintedTable(SimTestCase):
         result = run_sim("--scenario", "free")
         self.assert_exit(result, 0)
         self.assertNotIn("meets the paper's table", result.stdout)
-        self.assertNotIn("1.0825e-04", result.stdout)
+        self.assertNotIn(f"{PAPER_NORMS['homogeneous'][0]:.4e}", result.stdout)
 
     def test_check_passes_on_the_papers_scenarios(self):
         for scenario in ("homogeneous", "bilayered"):

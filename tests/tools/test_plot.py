@@ -14,6 +14,7 @@ import struct
 import subprocess
 import sys
 import tempfile
+import tomllib
 import unittest
 
 PLOT = os.environ.get("EXCAVATOR_PLOT_TOOL") or os.path.join(
@@ -44,10 +45,11 @@ RUN_FIGURES = (
     "fig_cylinder_forces.png",
 )
 COMPARE_FIGURES = ("compare_joint_errors.png", "compare_paths.png")
-PAPER_NORMS = {
-    "homogeneous": [1.0825e-4, 6.2551e-4, 7.5729e-5],
-    "bilayered": [6.8592e-5, 5.9203e-4, 7.2126e-5],
-}
+# The paper's ||e_i||_2/N per soil, from the one file that holds them.
+PAPER_REFERENCE = os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, os.pardir,
+                               "tools", "common", "paper_reference.toml")
+with open(PAPER_REFERENCE, "rb") as _f:
+    PAPER_NORMS = tomllib.load(_f)["error_norm_over_n_rad"]
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 MIN_PNG_BYTES = 10 * 1024  # a gridded, labelled 150-dpi figure is far larger

@@ -13,10 +13,10 @@
 #include <iostream>
 #include <string>
 
+#include "firmware/program/program_main.hpp"
 #include "hal/can/candump_log.hpp"
 #include "hal/can/linux/socket_can_bus.hpp"
 #include "hal/os/monotonic_clock.hpp"
-#include "firmware/program/program_main.hpp"
 #include "hal/os/stop_signal.hpp"
 
 namespace {

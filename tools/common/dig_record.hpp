@@ -8,7 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "firmware/control/desired_trajectory.hpp"
+#include "firmware/control/digging_controller.hpp"
 #include "firmware/model/joint_space.hpp"
+#include "plant_sim/plant_log.hpp"
 
 namespace excavator::tools {
 
@@ -30,8 +33,21 @@ struct SampleRecord {
   double bucket_mass_d_kg = 0.0;
 };
 
-/// The header of trajectory.csv (exactly the column list).
+/// The header of trajectory.csv: its columns, in the order users' scripts and tools/plot read them.
 const char* trajectory_csv_header();
+
+/// Row k of trajectory.csv, filled the same way by every program that writes one (excavator-sim
+/// in one process, excavator-hil-report from the logs of a run on the bus):
+///   `plan`   the plan's sample k: desired θ, θ̇, θ̈ and tip;
+///   `output` what the controller computed for that sample: τ_ff and the expected force f^d;
+///   `truth`  the plant's true state when that command went out, as the plant logs it
+///            (plant_sim/plant_log.hpp): θ, θ̇, tip, soil reaction, applied τ and forces,
+///            soil volume, bucket mass;
+///   `nominal_bucket_mass_kg` the controller model's empty bucket, to which the plan's
+///            expected payload is added for bucket_mass_d.
+/// Copies values only (one addition), so equal inputs give bit-identical rows. Cannot fail.
+SampleRecord sample_record(const control::TrajectorySample& plan, const control::ControlOutput& output,
+                           const plant::PlantStepRecord& truth, double nominal_bucket_mass_kg);
 
 struct DigSummary {
   std::string scenario;

@@ -1,8 +1,5 @@
 #include "tools/common/dig_report.hpp"
 
-#include "firmware/program/json_writer.hpp"
-
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -26,15 +23,10 @@ void close_checked(std::ofstream& out, const std::filesystem::path& file) {
   if (!out) throw std::runtime_error(file.string() + ": write failed");
 }
 
-std::string triple(const std::array<double, 3>& v) {
-  // Appended piecewise: GCC 12's -Wrestrict misfires on chains of string operator+.
-  std::string out = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    if (i > 0) out.append(", ");
-    out.append(json_number(v[i]));
-  }
-  out.append("]");
-  return out;
+void write_triple(program::JsonWriter& json, const std::array<double, 3>& values) {
+  json.begin_array();
+  for (const double v : values) json.number(v);
+  json.end_array();
 }
 
 }  // namespace
@@ -80,26 +72,33 @@ void write_trajectory_csv(const std::filesystem::path& dir, const std::vector<Sa
   close_checked(out, file);
 }
 
-void write_summary_json(const std::filesystem::path& dir, const DigSummary& s, const std::string& extra_json_members) {
-  const std::filesystem::path file = dir / "summary.json";
-  std::ofstream out = open_for_writing(file);
-  out << "{\n"
-      << "  \"scenario\": \"" << s.scenario << "\",\n"
-      << "  \"samples\": " << s.samples << ",\n"
-      << "  \"sample_period_s\": " << json_number(s.sample_period_s) << ",\n"
-      << "  \"subinterval_s\": " << json_number(s.subinterval_s) << ",\n"
-      << "  \"reduced_model\": " << (s.reduced_model ? "true" : "false") << ",\n"
-      << "  \"error_norm_over_n_rad\": " << triple(s.error_norm_over_n_rad) << ",\n"
-      << "  \"paper_error_norm_over_n_rad\": "
-      << (s.paper_error_norm_over_n_rad ? triple(*s.paper_error_norm_over_n_rad) : std::string("null")) << ",\n"
-      << "  \"max_abs_error_rad\": " << triple(s.max_abs_error_rad) << ",\n"
-      << "  \"max_tip_error_m\": " << json_number(s.max_tip_error_m) << ",\n"
-      << "  \"soil_volume_m3\": " << json_number(s.soil_volume_m3) << ",\n"
-      << "  \"max_abs_cylinder_force_N\": " << triple(s.max_abs_cylinder_force_N) << ",\n"
-      << "  \"heap_allocations_in_loop\": " << s.heap_allocations_in_loop;
-  if (!extra_json_members.empty()) out << ",\n  " << extra_json_members;
-  out << "\n}\n";
-  close_checked(out, file);
+void write_summary_json(const std::filesystem::path& dir, const DigSummary& s,
+                        const std::function<void(program::JsonWriter&)>& extra_members) {
+  program::JsonWriter json;
+  json.begin_object();
+  json.key("scenario").string(s.scenario);
+  json.key("samples").integer(s.samples);
+  json.key("sample_period_s").number(s.sample_period_s);
+  json.key("subinterval_s").number(s.subinterval_s);
+  json.key("reduced_model").boolean(s.reduced_model);
+  json.key("error_norm_over_n_rad");
+  write_triple(json, s.error_norm_over_n_rad);
+  json.key("paper_error_norm_over_n_rad");
+  if (s.paper_error_norm_over_n_rad) {
+    write_triple(json, *s.paper_error_norm_over_n_rad);
+  } else {
+    json.null();
+  }
+  json.key("max_abs_error_rad");
+  write_triple(json, s.max_abs_error_rad);
+  json.key("max_tip_error_m").number(s.max_tip_error_m);
+  json.key("soil_volume_m3").number(s.soil_volume_m3);
+  json.key("max_abs_cylinder_force_N");
+  write_triple(json, s.max_abs_cylinder_force_N);
+  json.key("heap_allocations_in_loop").integer(s.heap_allocations_in_loop);
+  if (extra_members) extra_members(json);
+  json.end_object();
+  program::write_json_file(dir / "summary.json", json);
 }
 
 void print_error_table(std::ostream& out, const DigSummary& s) {
@@ -112,11 +111,11 @@ void print_error_table(std::ostream& out, const DigSummary& s) {
   for (std::size_t i = 0; i < 3; ++i) {
     if (s.paper_error_norm_over_n_rad) {
       const double paper = (*s.paper_error_norm_over_n_rad)[i];
-      std::snprintf(line, sizeof line, "  %-7s  %14.4e   %11.4e   %6.3f   %12.4e\n", names[i], s.error_norm_over_n_rad[i],
-                    paper, s.error_norm_over_n_rad[i] / paper, s.max_abs_error_rad[i]);
+      std::snprintf(line, sizeof line, "  %-7s  %14.4e   %11.4e   %6.3f   %12.4e\n", names[i],
+                    s.error_norm_over_n_rad[i], paper, s.error_norm_over_n_rad[i] / paper, s.max_abs_error_rad[i]);
     } else {
-      std::snprintf(line, sizeof line, "  %-7s  %14.4e   %11s   %6s   %12.4e\n", names[i], s.error_norm_over_n_rad[i], "-",
-                    "-", s.max_abs_error_rad[i]);
+      std::snprintf(line, sizeof line, "  %-7s  %14.4e   %11s   %6s   %12.4e\n", names[i], s.error_norm_over_n_rad[i],
+                    "-", "-", s.max_abs_error_rad[i]);
     }
     out << line;
   }

@@ -30,16 +30,18 @@ int main(int argc, char** argv) {
     const control::GainDesign d = control::design_pd_gains(spec);
     if (d.status != control::GainDesignStatus::ok) throw program::UsageError(control::to_string(d.status));
     if (cli.flag("json")) {
-      std::printf("{\"overshoot_fraction\": %.17g, \"settling_time_s\": %.17g, \"damping_ratio\": %.17g, "
-                  "\"natural_frequency_rad_s\": %.17g, \"kp_1_s2\": %.17g, \"kv_1_s\": %.17g}\n",
-                  spec.overshoot_fraction, spec.settling_time_s, d.gains.damping_ratio,
-                  d.gains.natural_frequency_rad_s, d.gains.kp_1_s2, d.gains.kv_1_s);
+      std::printf(
+          "{\"overshoot_fraction\": %.17g, \"settling_time_s\": %.17g, \"damping_ratio\": %.17g, "
+          "\"natural_frequency_rad_s\": %.17g, \"kp_1_s2\": %.17g, \"kv_1_s\": %.17g}\n",
+          spec.overshoot_fraction, spec.settling_time_s, d.gains.damping_ratio, d.gains.natural_frequency_rad_s,
+          d.gains.kp_1_s2, d.gains.kv_1_s);
     } else {
       std::printf("overshoot %.4g %%, settling %.4g s (2 %% band)\n", 100.0 * spec.overshoot_fraction,
                   spec.settling_time_s);
       std::printf("  damping ratio     zeta = %.4f\n  natural frequency wn   = %.4f rad/s\n", d.gains.damping_ratio,
                   d.gains.natural_frequency_rad_s);
-      std::printf("  Kp = wn^2         = %.4f 1/s^2\n  Kv = 2 zeta wn    = %.4f 1/s\n", d.gains.kp_1_s2, d.gains.kv_1_s);
+      std::printf("  Kp = wn^2         = %.4f 1/s^2\n  Kv = 2 zeta wn    = %.4f 1/s\n", d.gains.kp_1_s2,
+                  d.gains.kv_1_s);
     }
     return 0;
   });

@@ -2,9 +2,9 @@
 #include <filesystem>
 #include <iostream>
 
-#include "firmware/program/program_main.hpp"
 #include "firmware/config/config_file.hpp"
 #include "firmware/program/dig_options.hpp"
+#include "firmware/program/program_main.hpp"
 #include "tools/common/dig_report.hpp"
 #include "tools/excavator_sim/simulation.hpp"
 
@@ -36,7 +36,8 @@ exit codes: 0 done; 1 --check and the table is not met; 2 bad option or configur
 
 int main(int argc, char** argv) {
   using namespace excavator;
-  const program::ProgramInfo info{"excavator-sim", kUsage, {"scenario", "config", "out"}, {"reduced-model", "check", "quiet"}};
+  const program::ProgramInfo info{
+      "excavator-sim", kUsage, {"scenario", "config", "out"}, {"reduced-model", "check", "quiet"}};
   return program::run_program(info, argc, argv, [](const program::CommandLine& cli) {
     if (!cli.positional().empty()) throw program::UsageError("unexpected argument '" + cli.positional().front() + "'");
     const config::Scenario scenario = program::scenario_option(cli);

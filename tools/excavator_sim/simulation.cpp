@@ -1,15 +1,17 @@
 #include "tools/excavator_sim/simulation.hpp"
 
+#include <array>
 #include <memory>
 #include <string>
 
 #include "firmware/control/dig_task.hpp"
 #include "firmware/model/kinematics.hpp"
-#include "hal/link/bus_round_trip.hpp"
-#include "plant_sim/excavator_plant.hpp"
-#include "hal/os/allocation_counter.hpp"
-#include "tools/common/paper_reference.hpp"
 #include "firmware/program/stroke_plan.hpp"
+#include "hal/link/bus_round_trip.hpp"
+#include "hal/os/allocation_counter.hpp"
+#include "plant_sim/excavator_plant.hpp"
+#include "plant_sim/plant_log.hpp"
+#include "tools/common/paper_reference.hpp"
 
 namespace excavator::tools {
 
@@ -37,6 +39,7 @@ SimulationRun run_simulation(const config::DigConfiguration& config, config::Sce
 
   const std::uint64_t allocations_before = hal::os::heap_allocations();
   control::ControlOutput out;
+  std::array<plant::PlantStepRecord, 1> truth_storage;
   hal::io::SensorReading reading;  // a reading the bus could not carry leaves the last one
   for (std::uint64_t tick = 0; tick < ticks; ++tick) {
     // Readings and commands take the bus's path through the DBC codec, as in the HIL run.
@@ -52,26 +55,11 @@ SimulationRun run_simulation(const config::DigConfiguration& config, config::Sce
         continue;
       }
       const control::TrajectorySample& d = plan->at(static_cast<std::size_t>(task.last_plan_sample()));
-      SampleRecord r;
-      r.t_s = d.time_s;
-      r.theta_d_rad = d.theta_rad;
-      r.dtheta_d_rad_s = d.theta_dot_rad_s;
-      r.ddtheta_d_rad_s2 = d.theta_ddot_rad_s2;
-      r.theta_rad = plant.state().theta_rad;
-      r.dtheta_rad_s = plant.state().theta_dot_rad_s;
-      r.tip_d_m = d.tip_m;
-      r.tip_m = plant.tip_m();
-      r.ft_N = plant.soil_reaction().tangential_N;
-      r.fn_N = plant.soil_reaction().normal_N;
-      r.force_N = plant.soil_reaction().force_on_tip_N;
-      r.force_d_N = out.expected_force_on_tip_N;
-      r.tau_ff_Nm = out.feedforward_torque_Nm;
-      r.tau_Nm = plant.applied_torque_Nm();
-      r.cylinder_force_N = plant.applied_force_N();
-      r.soil_volume_m3 = plant.cut().volume_m3;
-      r.bucket_mass_kg = plant.bucket_mass_kg();
-      r.bucket_mass_d_kg = config.nominal.bucket.mass_kg + d.expected_payload_kg;
-      run.rows.push_back(r);  // within the reserved capacity: no allocation
+      // The plant's state as excavator-plant logs it on the bus (PlantLog::append), so that
+      // this row and the HIL report's are filled from the same record by the same function.
+      plant::PlantLog(truth_storage).append(plant, 0);
+      // Within the reserved capacity: no allocation.
+      run.rows.push_back(sample_record(d, out, truth_storage[0], config.nominal.bucket.mass_kg));
     }
     plant.step();
   }

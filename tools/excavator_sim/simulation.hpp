@@ -7,14 +7,13 @@
 #include <vector>
 
 #include "firmware/config/dig_configuration.hpp"
-#include "tools/common/dig_record.hpp"
 #include "firmware/program/stroke_plan.hpp"  // SetupError
+#include "tools/common/dig_record.hpp"
 
 namespace excavator::tools {
 
-
 struct SimulationRun {
-  std::vector<SampleRecord> rows;     ///< one per control sample, k = 0..N−1
+  std::vector<SampleRecord> rows;  ///< one per control sample, k = 0..N−1
   DigSummary summary;
   std::uint64_t saturated_commands = 0;  ///< samples where a cylinder command hit its limit
   std::uint64_t end_stop_hits = 0;       ///< plant subintervals with a joint on an end stop

@@ -8,21 +8,19 @@
 // in step), in real time the last subinterval the plant had published when the command
 // went out (both processes read the same CLOCK_MONOTONIC).
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
-#include "firmware/control/desired_trajectory.hpp"
-#include "firmware/program/program_main.hpp"
 #include "firmware/config/config_file.hpp"
+#include "firmware/control/desired_trajectory.hpp"
+#include "firmware/program/controller_log_file.hpp"
 #include "firmware/program/dig_options.hpp"
+#include "firmware/program/json_reader.hpp"
+#include "firmware/program/json_writer.hpp"
+#include "firmware/program/program_main.hpp"
 #include "firmware/program/stroke_plan.hpp"
+#include "plant_sim/plant_log_file.hpp"
 #include "tools/common/dig_report.hpp"
 #include "tools/common/paper_reference.hpp"
-#include "firmware/program/controller_log_file.hpp"
-#include "firmware/program/json_writer.hpp"
-#include "firmware/program/loop_statistics_json.hpp"
-#include "plant_sim/plant_log_file.hpp"
 
 namespace {
 
@@ -51,39 +49,33 @@ exit codes: 0 written; 1 --check and the paper's table is not met; 2 bad option 
             configuration; 4 a log is missing or malformed, or the output cannot be written.
 )";
 
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error("cannot read " + file.string());
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+// What the report takes from controller.json: the allocation count and the `loop` object,
+// checked member by member so that a damaged file is named with the member that is wrong.
+struct ControllerFigures {
+  std::uint64_t heap_allocations_in_loop = 0;
+  const excavator::program::JsonValue* loop = nullptr;
+};
 
-// The two JSON files are our own, one member per line; this reads what the report needs
-// from them without a JSON library.
-std::string json_member_text(const std::string& json, const std::string& key, const std::filesystem::path& file) {
-  const std::string quoted = "\"" + key + "\": ";
-  const std::size_t at = json.find(quoted);
-  if (at == std::string::npos) throw std::runtime_error(file.string() + ": no member \"" + key + "\"");
-  std::size_t begin = at + quoted.size();
-  std::size_t end = begin;
-  if (json[begin] == '{') {
-    int depth = 0;
-    for (; end < json.size(); ++end) {
-      if (json[end] == '{') ++depth;
-      if (json[end] == '}' && --depth == 0) break;
-    }
-    return json.substr(begin, end + 1 - begin);
+ControllerFigures controller_figures(const excavator::program::JsonValue& controller) {
+  ControllerFigures figures;
+  figures.heap_allocations_in_loop = controller.member("heap_allocations_in_loop").as_uint64();
+  const excavator::program::JsonValue& loop = controller.member("loop");
+  for (const char* count : {"ticks", "subinterval_overruns", "sample_deadline_misses"}) loop.member(count).as_uint64();
+  for (const char* histogram : {"wakeup_latency_us", "compute_us"}) {
+    for (const char* figure : {"p50", "p99", "max"}) loop.member(histogram).member(figure).as_double();
   }
-  end = json.find_first_of(",\n}", begin);
-  return json.substr(begin, end - begin);
+  figures.loop = &loop;
+  return figures;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace excavator;
-  const program::ProgramInfo info{"excavator-hil-report", kUsage, {"run", "mode", "scenario", "config", "out"}, {"reduced-model", "check", "quiet"}};
+  const program::ProgramInfo info{"excavator-hil-report",
+                                  kUsage,
+                                  {"run", "mode", "scenario", "config", "out"},
+                                  {"reduced-model", "check", "quiet"}};
   return program::run_program(info, argc, argv, [](const program::CommandLine& cli) {
     if (!cli.positional().empty()) throw program::UsageError("unexpected argument '" + cli.positional().front() + "'");
     const auto run_dir = cli.value("run");
@@ -98,7 +90,8 @@ int main(int argc, char** argv) {
     const std::filesystem::path dir(*run_dir);
     const auto controller = program::read_controller_log(dir / "controller_samples.csv");
     const auto plant = plant::read_plant_log(dir / "plant_steps.csv");
-    const std::string controller_json = read_text(dir / "controller.json");
+    const program::JsonValue controller_json = program::read_json_file(dir / "controller.json");
+    const ControllerFigures figures = controller_figures(controller_json);
     if (plant.empty()) throw std::runtime_error((dir / "plant_steps.csv").string() + ": no subinterval logged");
 
     const std::size_t n = plan->samples();
@@ -121,26 +114,7 @@ int main(int argc, char** argv) {
                                  " (tick " + std::to_string(c.tick) + ")");
       }
       const control::TrajectorySample& d = plan->at(static_cast<std::size_t>(c.plan_sample));
-      tools::SampleRecord r;
-      r.t_s = d.time_s;
-      r.theta_d_rad = d.theta_rad;
-      r.dtheta_d_rad_s = d.theta_dot_rad_s;
-      r.ddtheta_d_rad_s2 = d.theta_ddot_rad_s2;
-      r.theta_rad = truth->state.theta_rad;
-      r.dtheta_rad_s = truth->state.theta_dot_rad_s;
-      r.tip_d_m = d.tip_m;
-      r.tip_m = truth->tip_m;
-      r.ft_N = truth->soil.tangential_N;
-      r.fn_N = truth->soil.normal_N;
-      r.force_N = truth->soil.force_on_tip_N;
-      r.force_d_N = c.output.expected_force_on_tip_N;
-      r.tau_ff_Nm = c.output.feedforward_torque_Nm;
-      r.tau_Nm = truth->applied_torque_Nm;
-      r.cylinder_force_N = truth->applied_force_N;
-      r.soil_volume_m3 = truth->soil_volume_m3;
-      r.bucket_mass_kg = truth->bucket_mass_kg;
-      r.bucket_mass_d_kg = cfg.nominal.bucket.mass_kg + d.expected_payload_kg;
-      rows.push_back(r);
+      rows.push_back(tools::sample_record(d, c.output, *truth, cfg.nominal.bucket.mass_kg));
     }
     if (rows.size() != n) {
       throw std::runtime_error("the controller logged " + std::to_string(rows.size()) + " of the plan's " +
@@ -155,13 +129,15 @@ int main(int argc, char** argv) {
     s.paper_error_norm_over_n_rad = tools::paper_error_norm_over_n_rad(scenario);
     tools::summarise_errors(rows, s);
     s.soil_volume_m3 = rows.back().soil_volume_m3;
-    s.heap_allocations_in_loop = std::stoull(json_member_text(controller_json, "heap_allocations_in_loop", dir));
-    const std::string loop = json_member_text(controller_json, "loop", dir / "controller.json");
+    s.heap_allocations_in_loop = figures.heap_allocations_in_loop;
 
     const std::filesystem::path out = cli.value_or("out", dir.string());
     std::filesystem::create_directories(out);
     tools::write_trajectory_csv(out, rows);
-    tools::write_summary_json(out, s, "\"loop\": " + loop);
+    tools::write_summary_json(out, s, [&figures](program::JsonWriter& json) {
+      json.key("loop");
+      program::write_json_value(json, *figures.loop);
+    });
     if (!cli.flag("quiet")) tools::print_error_table(std::cout, s);
     if (cli.flag("check") && !tools::meets_paper_table(s)) return 1;
     return 0;

@@ -1,5 +1,9 @@
 #include "hal/can/linux/socket_can_bus.hpp"
 
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <ctime>
 #include <linux/can.h>
 #include <linux/can/error.h>
 #include <linux/can/raw.h>
@@ -9,11 +13,6 @@
 #include <sys/ioctl.h>
 #include <sys/socket.h>
 #include <unistd.h>
-
-#include <algorithm>
-#include <cerrno>
-#include <cstring>
-#include <ctime>
 #include <utility>
 #include <vector>
 
@@ -65,8 +64,7 @@ Failure<SocketCanOpenError> open_failure(SocketCanOpenError::Code code, int os_e
 
 Failure<SocketCanOpenError> system_failure(std::string_view call, std::string_view name, int os_error) {
   return open_failure(SocketCanOpenError::Code::system_error, os_error,
-                      std::string(call) + " on CAN interface " + quoted(name) + " failed: " +
-                          std::strerror(os_error));
+                      std::string(call) + " on CAN interface " + quoted(name) + " failed: " + std::strerror(os_error));
 }
 
 /// The kernel filter list for `filter`: one entry per accepted identifier, or a single entry
@@ -148,8 +146,8 @@ Result<SocketCanBus, SocketCanOpenError> SocketCanBus::open(std::string_view int
     const int os_error = errno;
     if (os_error == ENODEV) {
       return open_failure(Code::no_such_interface, os_error,
-                          "no network interface named " + quoted(name) + " (create it with 'ip link add dev " +
-                              name + " type vcan && ip link set up " + name +
+                          "no network interface named " + quoted(name) + " (create it with 'ip link add dev " + name +
+                              " type vcan && ip link set up " + name +
                               "', or run under tools/vcan-sandbox, which provides vcan0)");
     }
     return system_failure("ioctl(SIOCGIFINDEX)", name, os_error);
@@ -158,8 +156,7 @@ Result<SocketCanBus, SocketCanOpenError> SocketCanBus::open(std::string_view int
 
   if (::ioctl(fd, SIOCGIFHWADDR, &request) < 0) return system_failure("ioctl(SIOCGIFHWADDR)", name, errno);
   if (request.ifr_hwaddr.sa_family != ARPHRD_CAN) {
-    return open_failure(Code::not_a_can_interface, 0,
-                        "network interface " + quoted(name) + " is not a CAN interface");
+    return open_failure(Code::not_a_can_interface, 0, "network interface " + quoted(name) + " is not a CAN interface");
   }
   if (::ioctl(fd, SIOCGIFFLAGS, &request) < 0) return system_failure("ioctl(SIOCGIFFLAGS)", name, errno);
   if ((request.ifr_flags & IFF_UP) == 0) {
@@ -281,12 +278,9 @@ SendStatus SocketCanBus::send(const CanFrame& frame) noexcept {
 #if EWOULDBLOCK != EAGAIN
       case EWOULDBLOCK:
 #endif
-      case ENOBUFS:
-        return SendStatus::tx_buffer_full;
-      case ENETDOWN:
-        return SendStatus::interface_down;
-      default:
-        return SendStatus::error;
+      case ENOBUFS: return SendStatus::tx_buffer_full;
+      case ENETDOWN: return SendStatus::interface_down;
+      default: return SendStatus::error;
     }
   }
 }
@@ -353,8 +347,8 @@ ReceiveStatus SocketCanBus::receive(CanFrame& frame) noexcept {
       if (c->cmsg_type == SCM_TIMESTAMPNS) {
         timespec stamp{};
         std::memcpy(&stamp, CMSG_DATA(c), sizeof stamp);
-        timestamp_ns = static_cast<std::int64_t>(stamp.tv_sec) * kNanosecondsPerSecond +
-                       static_cast<std::int64_t>(stamp.tv_nsec);
+        timestamp_ns =
+            static_cast<std::int64_t>(stamp.tv_sec) * kNanosecondsPerSecond + static_cast<std::int64_t>(stamp.tv_nsec);
         has_timestamp = true;
       } else if (c->cmsg_type == SO_RXQ_OVFL) {
         std::uint32_t drops = 0;
@@ -376,7 +370,8 @@ ReceiveStatus SocketCanBus::receive(CanFrame& frame) noexcept {
       record_error_frame(error, health_);
       continue;
     }
-    if ((raw.can_id & (CAN_EFF_FLAG | CAN_RTR_FLAG)) != 0U || !filter_.accepts(static_cast<std::uint16_t>(raw.can_id))) {
+    if ((raw.can_id & (CAN_EFF_FLAG | CAN_RTR_FLAG)) != 0U ||
+        !filter_.accepts(static_cast<std::uint16_t>(raw.can_id))) {
       ++health_.frames_ignored;
       continue;
     }

@@ -1,19 +1,18 @@
-// hal/can/linux/socket_can_bus.hpp: the CanBus over a Linux SocketCAN raw socket (Linux only).
-//
-// One PF_CAN/CAN_RAW socket bound to one interface (vcan0 in the HIL tests, can0 on the
-// machine), set up once in open():
-//   - CAN_RAW_FILTER: only the identifiers of the IdFilter, and only standard data frames
-//     (extended, remote and CAN FD frames never reach us);
-//   - CAN_RAW_ERR_FILTER: every error class, accounted in health() (bus-off, error-passive, …);
-//   - SO_TIMESTAMPNS: every frame carries the kernel's receive time (CLOCK_REALTIME, ns);
-//   - SO_RXQ_OVFL: frames the kernel dropped because our receive queue was full are counted;
-//   - CAN_RAW_LOOPBACK (on by default) so other sockets on this host, such as candump or a bus
-//     recorder, see what we send; CAN_RAW_RECV_OWN_MSGS off, so we do not read our own frames;
-//   - O_NONBLOCK: send() and receive() never wait.
-// All allocation happens in open(); send(), receive() and wait_readable() make one system call
-// each (receive() one per frame or error frame read) and allocate nothing. One thread at a time.
 #pragma once
-
+/// The CanBus over a Linux SocketCAN raw socket (Linux only).
+///
+/// One PF_CAN/CAN_RAW socket bound to one interface (vcan0 in the HIL tests, can0 on the
+/// machine), set up once in open():
+///   - CAN_RAW_FILTER: only the identifiers of the IdFilter, and only standard data frames
+///     (extended, remote and CAN FD frames never reach us);
+///   - CAN_RAW_ERR_FILTER: every error class, accounted in health() (bus-off, error-passive, …);
+///   - SO_TIMESTAMPNS: every frame carries the kernel's receive time (CLOCK_REALTIME, ns);
+///   - SO_RXQ_OVFL: frames the kernel dropped because our receive queue was full are counted;
+///   - CAN_RAW_LOOPBACK (on by default) so other sockets on this host, such as candump or a bus
+///     recorder, see what we send; CAN_RAW_RECV_OWN_MSGS off, so we do not read our own frames;
+///   - O_NONBLOCK: send() and receive() never wait.
+/// All allocation happens in open(); send(), receive() and wait_readable() make one system call
+/// each (receive() one per frame or error frame read) and allocate nothing. One thread at a time.
 #include <array>
 #include <cstddef>
 #include <cstdint>

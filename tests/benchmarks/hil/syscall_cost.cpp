@@ -21,26 +21,24 @@
 // Usage: syscall_cost [--iface IFACE] [--batches N] [--calls-per-batch N]
 //   Without a CAN interface (the host here has no CAN) the CAN calls are reported as "n/a".
 
-#include <linux/can.h>
-#include <linux/can/raw.h>
-#include <net/if.h>
-#include <poll.h>
-#include <sys/ioctl.h>
-#include <sys/socket.h>
-#include <sys/syscall.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <csignal>
-
 #include <algorithm>
 #include <array>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <functional>
+#include <linux/can.h>
+#include <linux/can/raw.h>
+#include <net/if.h>
+#include <poll.h>
 #include <string>
+#include <sys/ioctl.h>
+#include <sys/socket.h>
+#include <sys/syscall.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <vector>
 
 namespace {
@@ -105,14 +103,17 @@ void time_pipe_round_trip(const Options& opt) {
     _exit(0);
   }
   char byte = 1;
-  time_call("pipe round trip (2 processes)", opt,
-            [&] {
-              if (write(to_child[1], &byte, 1) != 1 || read(to_parent[0], &byte, 1) != 1) std::exit(1);
-            },
-            std::max(1, opt.calls_per_batch / 10));
+  time_call(
+      "pipe round trip (2 processes)", opt,
+      [&] {
+        if (write(to_child[1], &byte, 1) != 1 || read(to_parent[0], &byte, 1) != 1) std::exit(1);
+      },
+      std::max(1, opt.calls_per_batch / 10));
 }
 
-void not_available(const char* name, const char* why) { std::printf("%-32s %10s %10s %10s  (%s)\n", name, "n/a", "n/a", "n/a", why); }
+void not_available(const char* name, const char* why) {
+  std::printf("%-32s %10s %10s %10s  (%s)\n", name, "n/a", "n/a", "n/a", why);
+}
 
 // A raw CAN socket on IFACE, or -1. `receive_nothing` installs an empty filter list, so the
 // socket never queues a frame: recvmmsg and ppoll on it measure the empty-queue path the
@@ -210,8 +211,9 @@ int main(int argc, char** argv) {
     burst_headers[i].msg_hdr.msg_iov = &burst_iov[i];
     burst_headers[i].msg_hdr.msg_iovlen = 1;
   }
-  time_call("sendmmsg(10 CAN frames)", opt,
-            [&] { sink = sink + sendmmsg(tx, burst_headers.data(), static_cast<unsigned>(burst_headers.size()), MSG_DONTWAIT); });
+  time_call("sendmmsg(10 CAN frames)", opt, [&] {
+    sink = sink + sendmmsg(tx, burst_headers.data(), static_cast<unsigned>(burst_headers.size()), MSG_DONTWAIT);
+  });
 
   std::array<can_frame, 8> inbox{};
   std::array<iovec, 8> inbox_iov{};
@@ -222,7 +224,8 @@ int main(int argc, char** argv) {
     inbox_headers[i].msg_hdr.msg_iovlen = 1;
   }
   time_call("recvmmsg(empty queue)", opt, [&] {
-    sink = sink + recvmmsg(rx, inbox_headers.data(), static_cast<unsigned>(inbox_headers.size()), MSG_DONTWAIT, nullptr);
+    sink =
+        sink + recvmmsg(rx, inbox_headers.data(), static_cast<unsigned>(inbox_headers.size()), MSG_DONTWAIT, nullptr);
   });
   pollfd descriptor{rx, POLLIN, 0};
   const timespec zero{};
@@ -249,14 +252,15 @@ int main(int argc, char** argv) {
   }
   can_frame ping{};
   ping.len = 8;
-  time_call("vcan round trip (2 processes)", opt,
-            [&] {
-              ping.can_id = 0x7F0;
-              if (send(parent_fd, &ping, sizeof ping, 0) != static_cast<ssize_t>(sizeof ping) ||
-                  recv(parent_fd, &ping, sizeof ping, 0) != static_cast<ssize_t>(sizeof ping)) {
-                std::exit(1);
-              }
-            },
-            std::max(1, opt.calls_per_batch / 10));
+  time_call(
+      "vcan round trip (2 processes)", opt,
+      [&] {
+        ping.can_id = 0x7F0;
+        if (send(parent_fd, &ping, sizeof ping, 0) != static_cast<ssize_t>(sizeof ping) ||
+            recv(parent_fd, &ping, sizeof ping, 0) != static_cast<ssize_t>(sizeof ping)) {
+          std::exit(1);
+        }
+      },
+      std::max(1, opt.calls_per_batch / 10));
   return 0;
 }

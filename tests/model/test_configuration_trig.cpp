@@ -1,0 +1,314 @@
+// The shared sines and cosines of one configuration (configuration_trig.hpp) and every model
+// function that takes them, against the formulation the model used before the table existed:
+// each function below calls std::sin / std::cos on its own arguments, exactly as kinematics.cpp
+// and dynamics.cpp did, and the results must agree BIT FOR BIT (not within a tolerance) over
+// a grid of the joint box and beyond it: the table is an optimisation, never a change of
+// arithmetic, so excavator-sim's traces stay byte-identical.
+#include <Eigen/Cholesky>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <gtest/gtest.h>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "firmware/model/configuration_trig.hpp"
+#include "firmware/model/dynamics.hpp"
+#include "firmware/model/kinematics.hpp"
+#include "tests/model/reference_excavator.hpp"
+
+namespace excavator::model {
+namespace {
+
+using testing::reference_excavator;
+
+std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
+
+// Bitwise equality of two fixed-size Eigen objects, with the first differing entry in hex
+// float (exact) in the message.
+template <typename A, typename B>
+::testing::AssertionResult same_bits(const A& expected, const B& actual) {
+  for (Eigen::Index r = 0; r < expected.rows(); ++r) {
+    for (Eigen::Index c = 0; c < expected.cols(); ++c) {
+      if (bits(expected(r, c)) != bits(actual(r, c))) {
+        char text[160];
+        std::snprintf(text, sizeof text, "entry (%ld, %ld): expected %a, got %a", static_cast<long>(r),
+                      static_cast<long>(c), expected(r, c), actual(r, c));
+        return ::testing::AssertionFailure() << text;
+      }
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
+::testing::AssertionResult same_bits(double expected, double actual) {
+  if (bits(expected) == bits(actual)) return ::testing::AssertionSuccess();
+  char text[120];
+  std::snprintf(text, sizeof text, "expected %a, got %a", expected, actual);
+  return ::testing::AssertionFailure() << text;
+}
+
+std::string at(const JointVector& theta) {
+  char text[120];
+  std::snprintf(text, sizeof text, "at θ = (%.17g, %.17g, %.17g)", theta(0), theta(1), theta(2));
+  return text;
+}
+
+// ---- The formulation before the shared table (kinematics.cpp and dynamics.cpp as they were) ----
+
+PlaneVector direct_tip_position_m(const ExcavatorParameters& p, const JointVector& theta) {
+  const double phi2 = theta(0);
+  const double phi3 = phi2 + theta(1);
+  const double phi4 = theta.sum();
+  const PlaneVector wrist(p.swing_offset_a1_m + p.boom.length_m * std::cos(phi2) + p.arm.length_m * std::cos(phi3),
+                          p.boom.length_m * std::sin(phi2) + p.arm.length_m * std::sin(phi3));
+  return wrist + p.bucket.length_m * PlaneVector(std::cos(phi4), std::sin(phi4));
+}
+
+TipJacobian direct_tip_jacobian(const ExcavatorParameters& p, const JointVector& theta) {
+  const double phi2 = theta(0);
+  const double phi3 = phi2 + theta(1);
+  const double phi4 = phi3 + theta(2);
+  const PlaneVector boom = p.boom.length_m * PlaneVector(-std::sin(phi2), std::cos(phi2));
+  const PlaneVector arm = p.arm.length_m * PlaneVector(-std::sin(phi3), std::cos(phi3));
+  const PlaneVector bucket = p.bucket.length_m * PlaneVector(-std::sin(phi4), std::cos(phi4));
+  TipJacobian j;
+  j.col(2) = bucket;
+  j.col(1) = arm + bucket;
+  j.col(0) = boom + arm + bucket;
+  return j;
+}
+
+JointMatrix congruence_with_s(const JointMatrix& a) {
+  JointMatrix out;
+  for (int i = 0; i < kJoints; ++i) {
+    for (int j = 0; j < kJoints; ++j) {
+      double sum = 0.0;
+      for (int r = i; r < kJoints; ++r) {
+        for (int c = j; c < kJoints; ++c) sum += a(r, c);
+      }
+      out(i, j) = sum;
+    }
+  }
+  return out;
+}
+
+// All nine φi − φj evaluated by the C library, the diagonal and the mirrored pairs included.
+RigidBodyTerms direct_rigid_body_terms(const ExcavatorParameters& p, const JointVector& theta,
+                                       const JointVector& theta_dot, double payload_kg, CoriolisModel coriolis) {
+  const double m2 = p.boom.mass_kg;
+  const double m3 = p.arm.mass_kg;
+  const double m4 = p.bucket.mass_kg + payload_kg;
+  const double a2 = p.boom.length_m;
+  const double a3 = p.arm.length_m;
+  const double c2 = p.boom.com_from_joint_m;
+  const double c3 = p.arm.com_from_joint_m;
+  const double c4 = p.bucket.com_from_joint_m;
+  JointMatrix k;
+  k(0, 0) = p.boom.inertia_about_com_kg_m2 + m2 * c2 * c2 + (m3 + m4) * a2 * a2;
+  k(1, 1) = p.arm.inertia_about_com_kg_m2 + m3 * c3 * c3 + m4 * a3 * a3;
+  k(2, 2) = p.bucket.inertia_about_com_kg_m2 + m4 * c4 * c4;
+  k(0, 1) = k(1, 0) = (m3 * c3 + m4 * a3) * a2;
+  k(0, 2) = k(2, 0) = m4 * c4 * a2;
+  k(1, 2) = k(2, 1) = m4 * c4 * a3;
+  const JointVector gravity_moment(m2 * c2 + (m3 + m4) * a2, m3 * c3 + m4 * a3, m4 * c4);
+  const JointVector phi(theta(0), theta(0) + theta(1), theta(0) + theta(1) + theta(2));
+  const JointVector omega(theta_dot(0), theta_dot(0) + theta_dot(1), theta_dot(0) + theta_dot(1) + theta_dot(2));
+  JointMatrix m_phi;
+  JointMatrix c_phi;
+  for (int i = 0; i < kJoints; ++i) {
+    for (int j = 0; j < kJoints; ++j) {
+      const double d = phi(i) - phi(j);
+      m_phi(i, j) = k(i, j) * std::cos(d);
+      c_phi(i, j) = k(i, j) * std::sin(d) * omega(j);
+    }
+  }
+  JointVector g_phi;
+  for (int i = 0; i < kJoints; ++i) g_phi(i) = p.gravity_m_s2 * gravity_moment(i) * std::cos(phi(i));
+  RigidBodyTerms t;
+  t.inertia_D = congruence_with_s(m_phi);
+  t.coriolis_C = coriolis == CoriolisModel::full ? congruence_with_s(c_phi) : JointMatrix::Zero();
+  t.gravity_G_Nm = JointVector(g_phi(0) + g_phi(1) + g_phi(2), g_phi(1) + g_phi(2), g_phi(2));
+  return t;
+}
+
+JointVector direct_forward_dynamics(const ExcavatorParameters& p, const JointVector& theta,
+                                    const JointVector& theta_dot, const JointVector& torque, double payload_kg) {
+  const RigidBodyTerms t = direct_rigid_body_terms(p, theta, theta_dot, payload_kg, CoriolisModel::full);
+  JointVector rhs = torque - t.gravity_G_Nm - friction_torque_Nm(p, theta_dot);
+  rhs.noalias() -= t.coriolis_C * theta_dot;
+  return t.inertia_D.llt().solve(rhs);
+}
+
+// ---- The states compared: a grid of the joint box, then random poses well beyond it ----
+
+struct State {
+  JointVector theta_rad;
+  JointVector theta_dot_rad_s;
+  JointVector torque_Nm;
+  double payload_kg = 0.0;
+};
+
+std::vector<State> states() {
+  const JointLimits& lim = reference_excavator().joint_limits;
+  std::vector<State> out;
+  const int n = 12;
+  for (int i = 0; i <= n; ++i) {
+    for (int j = 0; j <= n; ++j) {
+      for (int k = 0; k <= n; ++k) {
+        auto grid = [&](int joint, int step) {
+          return lim.lower_rad(joint) + (lim.upper_rad(joint) - lim.lower_rad(joint)) * step / n;
+        };
+        State s;
+        s.theta_rad = JointVector(grid(0, i), grid(1, j), grid(2, k));
+        s.theta_dot_rad_s =
+            JointVector(0.4 * std::cos(1.0 + i + 2 * j), -0.7 * std::sin(2.0 + j + k), 1.1 * std::cos(3.0 * k + i));
+        s.torque_Nm = JointVector(2.0e5 * std::sin(i + 0.5 * k), -8.0e4 * std::cos(j + 0.3), 3.0e4 * std::sin(k - i));
+        s.payload_kg = 170.0 * ((i + j + k) % 11);
+        out.push_back(s);
+      }
+    }
+  }
+  std::mt19937_64 rng(20261214);
+  std::uniform_real_distribution<double> angle(-7.0, 7.0);  // beyond ±2π: argument reduction too
+  std::uniform_real_distribution<double> rate(-3.0, 3.0);
+  std::uniform_real_distribution<double> torque(-3.0e5, 3.0e5);
+  for (int i = 0; i < 20000; ++i) {
+    State s;
+    s.theta_rad = JointVector(angle(rng), angle(rng), angle(rng));
+    s.theta_dot_rad_s = JointVector(rate(rng), rate(rng), rate(rng));
+    s.torque_Nm = JointVector(torque(rng), torque(rng), torque(rng));
+    s.payload_kg = 1710.0 * (i % 7) / 6.0;
+    out.push_back(s);
+  }
+  return out;
+}
+
+TEST(ConfigurationTrig, LinkAnglesAreTheKinematicSumsAndTheirDirectSinesAndCosines) {
+  for (const State& s : states()) {
+    const JointVector& t = s.theta_rad;
+    const LinkAngleTrig link = link_angle_trig(t);
+    const JointVector phi(t(0), t(0) + t(1), t(0) + t(1) + t(2));
+    ASSERT_TRUE(same_bits(phi, link.angle_rad)) << at(t);
+    ASSERT_TRUE(same_bits(t.sum(), link.angle_rad(2))) << at(t) << " (bucket_angle_rad is θ.sum())";
+    for (int i = 0; i < kJoints; ++i) {
+      ASSERT_TRUE(same_bits(std::cos(phi(i)), link.cos(i))) << at(t) << ", cos φ" << i;
+      ASSERT_TRUE(same_bits(std::sin(phi(i)), link.sin(i))) << at(t) << ", sin φ" << i;
+    }
+  }
+}
+
+TEST(ConfigurationTrig, PairTableGivesAllNineDifferencesAsTheDirectCallDoes) {
+  // The table holds (0,1), (0,2), (1,2); the model takes (1,0), (2,0), (2,1) by symmetry and
+  // the diagonal as cos 0 = 1, sin 0 = 0. Each must be what the C library returns for φi − φj.
+  const int index[3][3] = {{-1, 0, 1}, {0, -1, 2}, {1, 2, -1}};
+  for (const State& s : states()) {
+    const LinkAngleTrig link = link_angle_trig(s.theta_rad);
+    const LinkPairTrig pair = link_pair_trig(link, PairSines::computed);
+    ASSERT_TRUE(pair.has_sines);
+    const JointVector& phi = link.angle_rad;
+    for (int i = 0; i < kJoints; ++i) {
+      for (int j = 0; j < kJoints; ++j) {
+        const double d = phi(i) - phi(j);
+        const double cos_from_table = i == j ? 1.0 : pair.cos(index[i][j]);
+        const double sin_from_table = i == j ? 0.0 : (i < j ? pair.sin(index[i][j]) : -pair.sin(index[i][j]));
+        ASSERT_TRUE(same_bits(std::cos(d), cos_from_table)) << at(s.theta_rad) << ", cos(φ" << i << " − φ" << j << ")";
+        ASSERT_TRUE(same_bits(std::sin(d), sin_from_table)) << at(s.theta_rad) << ", sin(φ" << i << " − φ" << j << ")";
+      }
+    }
+  }
+}
+
+TEST(ConfigurationTrig, CosinesOnlyTableHasTheSameCosinesAndNoSines) {
+  for (const State& s : states()) {
+    const LinkAngleTrig link = link_angle_trig(s.theta_rad);
+    const LinkPairTrig full = link_pair_trig(link, PairSines::computed);
+    const LinkPairTrig cosines = link_pair_trig(link, PairSines::omitted);
+    ASSERT_FALSE(cosines.has_sines);
+    ASSERT_TRUE(same_bits(full.cos, cosines.cos)) << at(s.theta_rad);
+    ASSERT_TRUE(same_bits(JointVector::Zero().eval(), cosines.sin)) << at(s.theta_rad);
+  }
+}
+
+TEST(ConfigurationTrig, KinematicsFromTheTableEqualTheDirectFormulaBitForBit) {
+  const ExcavatorParameters& p = reference_excavator();
+  for (const State& s : states()) {
+    const LinkAngleTrig link = link_angle_trig(s.theta_rad);
+    const PlaneVector tip = direct_tip_position_m(p, s.theta_rad);
+    ASSERT_TRUE(same_bits(tip, tip_position_m(p, link))) << at(s.theta_rad);
+    ASSERT_TRUE(same_bits(tip, tip_position_m(p, s.theta_rad))) << at(s.theta_rad);
+    const TipJacobian j = direct_tip_jacobian(p, s.theta_rad);
+    ASSERT_TRUE(same_bits(j, tip_jacobian(p, link))) << at(s.theta_rad);
+    ASSERT_TRUE(same_bits(j, tip_jacobian(p, s.theta_rad))) << at(s.theta_rad);
+    ASSERT_TRUE(same_bits(bucket_angle_rad(s.theta_rad), bucket_angle_rad(link))) << at(s.theta_rad);
+  }
+}
+
+TEST(ConfigurationTrig, RigidBodyTermsFromTheTableEqualTheDirectFormulaBitForBit) {
+  const ExcavatorParameters& p = reference_excavator();
+  for (const CoriolisModel coriolis : {CoriolisModel::full, CoriolisModel::neglected}) {
+    for (const State& s : states()) {
+      const RigidBodyTerms expected =
+          direct_rigid_body_terms(p, s.theta_rad, s.theta_dot_rad_s, s.payload_kg, coriolis);
+      const ConfigurationTrig trig = configuration_trig(s.theta_rad, pair_sines_for(coriolis));
+      for (const RigidBodyTerms& got :
+           {rigid_body_terms(chain_coefficients(p, s.payload_kg), trig, s.theta_dot_rad_s, coriolis),
+            rigid_body_terms(p, s.theta_rad, s.theta_dot_rad_s, s.payload_kg, coriolis)}) {
+        ASSERT_TRUE(same_bits(expected.inertia_D, got.inertia_D)) << at(s.theta_rad) << ", D";
+        ASSERT_TRUE(same_bits(expected.coriolis_C, got.coriolis_C)) << at(s.theta_rad) << ", C";
+        ASSERT_TRUE(same_bits(expected.gravity_G_Nm, got.gravity_G_Nm)) << at(s.theta_rad) << ", G";
+      }
+      ASSERT_TRUE(same_bits(expected.inertia_D, inertia_matrix_D(chain_coefficients(p, s.payload_kg), trig)))
+          << at(s.theta_rad);
+    }
+  }
+}
+
+TEST(ConfigurationTrig, FullModelFromACosinesOnlyTableComputesTheMissingSines) {
+  const ExcavatorParameters& p = reference_excavator();
+  for (const State& s : states()) {
+    const RigidBodyTerms expected =
+        direct_rigid_body_terms(p, s.theta_rad, s.theta_dot_rad_s, s.payload_kg, CoriolisModel::full);
+    const ConfigurationTrig cosines_only = configuration_trig(s.theta_rad, PairSines::omitted);
+    const RigidBodyTerms got =
+        rigid_body_terms(chain_coefficients(p, s.payload_kg), cosines_only, s.theta_dot_rad_s, CoriolisModel::full);
+    ASSERT_TRUE(same_bits(expected.coriolis_C, got.coriolis_C)) << at(s.theta_rad);
+    ASSERT_FALSE(got.coriolis_C.isZero()) << at(s.theta_rad) << ": C was dropped instead of completed";
+  }
+}
+
+TEST(ConfigurationTrig, ForwardDynamicsFromTheTableEqualsEigensLltOfTheDirectFormulaBitForBit) {
+  const ExcavatorParameters& p = reference_excavator();
+  for (const State& s : states()) {
+    const JointVector expected = direct_forward_dynamics(p, s.theta_rad, s.theta_dot_rad_s, s.torque_Nm, s.payload_kg);
+    const ConfigurationTrig trig = configuration_trig(s.theta_rad, PairSines::computed);
+    ASSERT_TRUE(same_bits(expected, forward_dynamics_rad_s2(p, chain_coefficients(p, s.payload_kg), trig,
+                                                            s.theta_dot_rad_s, s.torque_Nm)))
+        << at(s.theta_rad);
+    ASSERT_TRUE(
+        same_bits(expected, forward_dynamics_rad_s2(p, s.theta_rad, s.theta_dot_rad_s, s.torque_Nm, s.payload_kg)))
+        << at(s.theta_rad);
+  }
+}
+
+TEST(ConfigurationTrig, NonFiniteAngleGivesNonFiniteTermsAsTheDirectFormulaDoes) {
+  const ExcavatorParameters& p = reference_excavator();
+  const double nan = std::nan("");
+  const JointVector theta(0.3, nan, -1.0);
+  const JointVector rate(0.1, 0.2, 0.3);
+  const RigidBodyTerms expected = direct_rigid_body_terms(p, theta, rate, 0.0, CoriolisModel::full);
+  const RigidBodyTerms got =
+      rigid_body_terms(chain_coefficients(p, 0.0), configuration_trig(theta, PairSines::computed), rate);
+  for (int i = 0; i < kJoints; ++i) {
+    for (int j = 0; j < kJoints; ++j) {
+      EXPECT_EQ(std::isnan(expected.inertia_D(i, j)), std::isnan(got.inertia_D(i, j))) << "D(" << i << ", " << j << ")";
+      EXPECT_EQ(std::isnan(expected.coriolis_C(i, j)), std::isnan(got.coriolis_C(i, j)))
+          << "C(" << i << ", " << j << ")";
+    }
+  }
+  EXPECT_FALSE(got.inertia_D.allFinite());
+}
+
+}  // namespace
+}  // namespace excavator::model

@@ -1,0 +1,132 @@
+// excavator-trace: reads a CAN bus log in the candump log format with the bus protocol's
+// DBC. The log goes through hal/can/candump_log (the project's one reader of the format), the
+// meaning through the generated codec and hal/protocol's E2E receiver, so a trace reads here
+// exactly as the firmware would have read the bus. Scripts and tests read logs through its
+// `frames` and `stats --json` instead of parsing lines themselves.
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+
+#include "firmware/program/program_main.hpp"
+#include "tools/excavator_trace/id_selection.hpp"
+#include "tools/excavator_trace/trace_commands.hpp"
+#include "tools/excavator_trace/trace_reader.hpp"
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: excavator-trace decode LOG [--csv] [--id IDS]
+       excavator-trace frames LOG [--id IDS]
+       excavator-trace stats LOG [--json] [--id IDS]
+       excavator-trace log LOG [--id IDS]
+
+Reads LOG, a CAN bus log in the can-utils candump log format ("(1700000000.000000) vcan0
+100#58A58661793E1900", what candump -l/-L/-x, tools/dig, excavator-bus-recorder and
+python-can's CanutilsLogWriter write; '-' reads standard input), with the bus protocol of
+hal/excavator.dbc built in. Every frame is listed: classical standard and extended data
+frames, remote requests, error frames and CAN FD frames; blank lines are skipped.
+
+decode   one row per frame: t_s, iface, id, message, alive counter, E2E verdict, and the
+         signals in physical units ("!out_of_range": beyond the DBC limits, or an enum value
+         without VAL_ entry). Frames that are no DBC message show as "foreign" (or "error")
+         with their kind and data. The E2E verdict is hal/protocol's E2eReceiver's, one per
+         ID, with max_delta_counter 1 and no timeout: initial, ok, repeated,
+         wrong_sequence(lost=N) (N frames missing by the counter), bad_crc, wrong_length.
+  --csv  long form instead, header t,id,message,signal,value,unit, one row per signal per
+         frame with the value in physical units (an enum signal: its raw value) and the DBC
+         unit. Each DBC frame starts with the pseudo-signal row `e2e` whose value is the
+         verdict (ok, initial, repeated, wrong_sequence, bad_crc, wrong_length); a frame of
+         the wrong length has no signal rows. A frame that is no DBC message is one row
+         with message foreign (error for error frames), signal `frame` and as value the
+         frame as candump writes it (123#DEADBEEF, 1ABCDE12##1AABB, 20000080#...).
+frames   one CSV row per frame, header t_s,iface,id_hex,kind,flags,dlc,len,data_hex,
+         direction,wire_bits: t_s seconds with 6 decimals; id_hex as the log writes it
+         (0x + 3 digits standard, 8 extended; an error frame's is 0x2... = CAN_ERR_FLAG |
+         classes); kind data, remote, error or fd; flags '+'-joined from ext (29-bit id) and
+         the FD flags brs, esi, fdf; dlc the DLC field (raw DLC, FD code); len the data bytes
+         (remote: the requested length); data_hex upper case; direction R, T or empty;
+         wire_bits the bit times of a classical frame with its actual stuff bits and the
+         3-bit intermission (empty for error and FD frames).
+stats    per identifier and kind: message, frames, mean period and jitter (standard
+         deviation of the intervals), the DBC period, counter gaps (frames whose alive
+         counter skipped ahead) and the frames they lost, CRC failures, out-of-range frames
+         (E2E-accepted frames with a value beyond its limits), E2E outcomes; then the bus load
+         at the DBC's bit rate over the log's time span, with every frame's exact stuff bits
+         and with worst-case stuffing (the planning budget of docs/PROTOCOL.md). Error and CAN
+         FD frames are counted but not in the load.
+  --json the same as one JSON object: frames, span_s, bit_rate_bit_per_s, bus_load and
+         bus_load_worst_case (fractions of the bit time, null for a log that spans no time),
+         frames_not_in_bus_load, and by_id keyed like "0x181" ("0x100 remote", "0x123 fd",
+         "0x20000080" for error frames), each with message, kind, frames, mean_period_s,
+         jitter_s, dbc_period_s, counter_gaps, lost_frames, crc_failures, out_of_range, e2e
+         (outcome counts), wire_bits, worst_case_wire_bits, bus_load; the E2E fields are null
+         for frames that are no DBC message.
+log      the frames again as candump's canonical log lines (upper-case hex, 3 or 8 identifier
+         digits, one space before the name).
+
+options:
+  --id IDS   only these identifiers: hexadecimal, comma separated (--id 0x181,182); error
+             frames never match. stats still takes the time span of the whole log, so
+             bus_load is then the share of these identifiers.
+  --help     this text
+  --version  the version and the git revision this program was built from
+
+exit codes: 0 done; 2 bad usage, or a malformed line in LOG (the message says
+            "LOG:LINE: column C: reason"); 4 LOG cannot be read.
+)";
+
+void require_only(const excavator::program::CommandLine& cli, const std::string& command, const std::string& flag,
+                  const std::string& owner) {
+  if (cli.flag(flag) && command != owner) {
+    throw excavator::program::UsageError("--" + flag + " applies to '" + owner + "' only");
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace excavator;
+  const program::ProgramInfo info{"excavator-trace", kUsage, {"id"}, {"csv", "json"}};
+  std::ios::sync_with_stdio(false);  // large logs: no per-character sync with C stdio
+  return program::run_program(info, argc, argv, [&info](const program::CommandLine& cli) {
+    const auto& args = cli.positional();
+    if (args.empty()) throw program::UsageError("a command is required: decode, frames, stats or log");
+    const std::string& command = args[0];
+    if (command != "decode" && command != "frames" && command != "stats" && command != "log") {
+      throw program::UsageError("unknown command '" + command + "' (decode, frames, stats or log)");
+    }
+    if (args.size() < 2) throw program::UsageError(command + " needs LOG (a file, or - for standard input)");
+    if (args.size() > 2) throw program::UsageError("unexpected argument '" + args[2] + "'");
+    require_only(cli, command, "csv", "decode");
+    require_only(cli, command, "json", "stats");
+    const trace::IdSelection ids = cli.value("id") ? trace::IdSelection::parse(*cli.value("id")) : trace::IdSelection{};
+
+    const std::string& path = args[1];
+    std::ifstream file;
+    if (path != "-") {
+      file.open(path, std::ios::binary);
+      if (!file) throw std::runtime_error("cannot read " + path);
+    }
+    trace::TraceReader reader(path == "-" ? std::cin : file, path == "-" ? "<stdin>" : path);
+    try {
+      if (command == "decode" && cli.flag("csv")) {
+        trace::write_decode_csv(reader, ids, std::cout);
+      } else if (command == "decode") {
+        trace::write_decode_table(reader, ids, std::cout);
+      } else if (command == "frames") {
+        trace::write_frames_csv(reader, ids, std::cout);
+      } else if (command == "stats") {
+        trace::write_statistics(reader, ids, cli.flag("json"), std::cout);
+      } else {
+        trace::write_canonical_log(reader, ids, std::cout);
+      }
+    } catch (const trace::TraceInputError& e) {
+      std::cout.flush();
+      std::cerr << info.name << ": " << e.what() << '\n';
+      return program::kExitUsage;
+    }
+    std::cout.flush();
+    if (!std::cout) throw std::runtime_error("cannot write the output");
+    return program::kExitDone;
+  });
+}

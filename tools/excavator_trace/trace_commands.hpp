@@ -1,0 +1,31 @@
+// tools/excavator_trace/trace_commands.hpp: the subcommands of excavator-trace, each reading
+// one log through a TraceReader and writing its output to a stream. Every one of them throws
+// TraceInputError (from the reader) at the first malformed line; what it wrote before stays.
+#pragma once
+
+#include <ostream>
+
+#include "tools/excavator_trace/id_selection.hpp"
+#include "tools/excavator_trace/trace_reader.hpp"
+
+namespace excavator::trace {
+
+/// `decode`: one table row per frame: time, interface, identifier, message, alive counter,
+/// E2E verdict, and the signals in physical units ("!out_of_range" marks a value beyond its
+/// DBC limits); frames that are no DBC message are described by their kind.
+void write_decode_table(TraceReader& reader, const IdSelection& ids, std::ostream& out);
+
+/// `decode --csv`: long form "t,id,message,signal,value,unit": per DBC frame a row `e2e` with
+/// the verdict, then one row per signal; per other frame one row `frame` with its candump text.
+void write_decode_csv(TraceReader& reader, const IdSelection& ids, std::ostream& out);
+
+/// `frames`: "t_s,iface,id_hex,kind,flags,dlc,len,data_hex,direction,wire_bits", one row per frame.
+void write_frames_csv(TraceReader& reader, const IdSelection& ids, std::ostream& out);
+
+/// `log`: the frames again as candump's canonical log lines (hal/can/candump_log's writer).
+void write_canonical_log(TraceReader& reader, const IdSelection& ids, std::ostream& out);
+
+/// `stats`: per identifier and in total, as text or (`json`) as a JSON object.
+void write_statistics(TraceReader& reader, const IdSelection& ids, bool json, std::ostream& out);
+
+}  // namespace excavator::trace
