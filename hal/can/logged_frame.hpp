@@ -1,13 +1,12 @@
-// hal/can/logged_frame.hpp: one frame as a CAN log records it, of any kind a SocketCAN
-// interface can deliver: classical data and remote frames with 11- or 29-bit identifiers,
-// error frames, and CAN FD frames of up to 64 bytes, with when, where and which way it went.
-//
-// CanFrame (can_frame.hpp) stays what our bus moves: classical 11-bit data frames only. A log
-// is wider than our bus (a recorder sees whatever else is on the wire, and logs come from
-// other tools), so the log format has its own frame type; to_can_frame() narrows a
-// LoggedFrame to a CanFrame where it is one. Fixed size (about 100 bytes), no heap.
 #pragma once
-
+/// One frame as a CAN log records it, of any kind a SocketCAN
+/// interface can deliver: classical data and remote frames with 11- or 29-bit identifiers,
+/// error frames, and CAN FD frames of up to 64 bytes, with when, where and which way it went.
+///
+/// CanFrame (can_frame.hpp) stays what our bus moves: classical 11-bit data frames only. A log
+/// is wider than our bus (a recorder sees whatever else is on the wire, and logs come from
+/// other tools), so the log format has its own frame type; to_can_frame() narrows a
+/// LoggedFrame to a CanFrame where it is one. Fixed size (about 100 bytes), no heap.
 #include <algorithm>
 #include <array>
 #include <cstddef>

@@ -63,8 +63,9 @@ if(EXCAVATOR_CLANG_TIDY AND CMAKE_EXPORT_COMPILE_COMMANDS)
             --clang-tidy "${EXCAVATOR_CLANG_TIDY}" --build-dir "${CMAKE_BINARY_DIR}"
             --root "${PROJECT_SOURCE_DIR}" --jobs 2
             firmware/model firmware/control firmware/app firmware/config)
-  # About a minute and a half on two idle cores; a loaded machine takes longer.
-  set_tests_properties(clang_tidy_firmware PROPERTIES LABELS unit TIMEOUT 900)
+  # 170-210 s of CPU: about a minute and a half on two idle cores, longer on a loaded machine.
+  # It keeps both cores busy, so `ctest -j2` runs nothing beside it.
+  set_tests_properties(clang_tidy_firmware PROPERTIES LABELS unit TIMEOUT 900 PROCESSORS 2)
 
   # The same run on fixtures/tidy, a file with planted findings and a compile database of its
   # own: passes only if .clang-tidy reports each of them.

@@ -258,7 +258,7 @@ class OutputFiles(SimTestCase):
         pairs = json.loads(text, object_pairs_hook=lambda p: p)
         return pairs, dict(pairs)
 
-    def test_summary_has_exactly_the_issues_keys(self):
+    def test_summary_has_exactly_the_documented_keys(self):
         text, _ = self.run_out()
         pairs, _ = self.read_summary(text)
         self.assertEqual([k for k, _ in pairs], SUMMARY_KEYS)
@@ -296,7 +296,7 @@ class OutputFiles(SimTestCase):
         self.assertAlmostEqual(s["max_tip_error_m"], tip_error, places=15)
         self.assertGreaterEqual(s["soil_volume_m3"], data[-1][col["soil_volume"]])
 
-    def test_trajectory_has_the_issues_header_and_one_row_per_sample(self):
+    def test_trajectory_has_the_documented_header_and_one_row_per_sample(self):
         _, rows = self.run_out()
         self.assertEqual(rows[0], CSV_COLUMNS)
         data = rows[1:]

@@ -1,12 +1,11 @@
-// tools/excavator_trace/frame_analysis.hpp: what one logged frame means for the bus protocol:
-// which DBC message it is, the E2E verdict the firmware's receiver gives it, and its signals.
-//
-// The verdicts come from hal/protocol's E2eReceiver, one per message ID, configured as the
-// firmware's receivers are except for time: max_delta_counter 1 (no lost frame tolerated)
-// and no timeout (a log has gaps a live receiver would time out on; the verdict is about the
-// sequence of frames). Frames in log order; a trace of several interfaces is judged as one bus.
 #pragma once
-
+/// What one logged frame means for the bus protocol:
+/// which DBC message it is, the E2E verdict the firmware's receiver gives it, and its signals.
+///
+/// The verdicts come from hal/protocol's E2eReceiver, one per message ID, configured as the
+/// firmware's receivers are except for time: max_delta_counter 1 (no lost frame tolerated)
+/// and no timeout (a log has gaps a live receiver would time out on; the verdict is about the
+/// sequence of frames). Frames in log order; a trace of several interfaces is judged as one bus.
 #include <cstdint>
 #include <optional>
 #include <string>

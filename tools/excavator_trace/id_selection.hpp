@@ -1,6 +1,5 @@
-// tools/excavator_trace/id_selection.hpp: the identifiers a command keeps (--id).
 #pragma once
-
+/// The identifiers a command keeps (--id).
 #include <cstdint>
 #include <string_view>
 #include <vector>

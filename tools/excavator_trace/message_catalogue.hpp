@@ -1,10 +1,9 @@
-// tools/excavator_trace/message_catalogue.hpp: the messages of hal/excavator.dbc as data, for
-// a tool that meets them at run time: name, identifier, DLC, cycle time, E2E data ID, signal
-// descriptions, and a decoder into physical values. Built at compile time from the generated
-// codec (hal/protocol/excavator_messages.hpp: MessageTypes, kSignals, unpack, get_signal), so it
-// follows the DBC without a parser of its own.
 #pragma once
-
+/// The messages of hal/excavator.dbc as data, for
+/// a tool that meets them at run time: name, identifier, DLC, cycle time, E2E data ID, signal
+/// descriptions, and a decoder into physical values. Built at compile time from the generated
+/// codec (hal/protocol/excavator_messages.hpp: MessageTypes, kSignals, unpack, get_signal), so it
+/// follows the DBC without a parser of its own.
 #include <array>
 #include <cstddef>
 #include <cstdint>

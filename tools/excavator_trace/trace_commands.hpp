@@ -1,8 +1,7 @@
-// tools/excavator_trace/trace_commands.hpp: the subcommands of excavator-trace, each reading
-// one log through a TraceReader and writing its output to a stream. Every one of them throws
-// TraceInputError (from the reader) at the first malformed line; what it wrote before stays.
 #pragma once
-
+/// The subcommands of excavator-trace, each reading
+/// one log through a TraceReader and writing its output to a stream. Every one of them throws
+/// TraceInputError (from the reader) at the first malformed line; what it wrote before stays.
 #include <ostream>
 
 #include "tools/excavator_trace/id_selection.hpp"

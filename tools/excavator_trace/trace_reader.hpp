@@ -1,7 +1,6 @@
-// tools/excavator_trace/trace_reader.hpp: the frames of a candump log, line by line, through
-// the one reader of the format (hal/can/candump_log).
 #pragma once
-
+/// The frames of a candump log, line by line, through
+/// the one reader of the format (hal/can/candump_log).
 #include <cstddef>
 #include <istream>
 #include <stdexcept>

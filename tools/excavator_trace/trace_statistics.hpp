@@ -1,8 +1,7 @@
-// tools/excavator_trace/trace_statistics.hpp: a whole log summed up per identifier: frames,
-// period and jitter, E2E outcomes (counter gaps, CRC failures), out-of-range values, and the
-// bits each frame took on the bus for the load at the DBC's bit rate.
 #pragma once
-
+/// A whole log summed up per identifier: frames,
+/// period and jitter, E2E outcomes (counter gaps, CRC failures), out-of-range values, and the
+/// bits each frame took on the bus for the load at the DBC's bit rate.
 #include <array>
 #include <cstdint>
 #include <map>

@@ -1,7 +1,6 @@
-// tools/excavator_trace/trace_text.hpp: the small pieces of text every output of
-// excavator-trace shares, so that a frame reads the same in the table, the CSV and the JSON.
 #pragma once
-
+/// The small pieces of text every output of
+/// excavator-trace shares, so that a frame reads the same in the table, the CSV and the JSON.
 #include <cstdint>
 #include <string>
 #include <string_view>
