@@ -16,6 +16,7 @@ option(EXCAVATOR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(EXCAVATOR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(EXCAVATOR_WERROR "Treat warnings as errors" ON)
 option(EXCAVATOR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(EXCAVATOR_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; instruments everything with ASan and UBSan)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)

@@ -38,9 +38,20 @@ configure_file(config/default_configuration.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/d
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPLUSPLUS REQUIRED IMPORTED_TARGET tomlplusplus)
+# toml++ as the loaders link it: Debian's shared library, or, in the sanitized and fuzzing
+# builds, its header-only form compiled into the loader, so that the parser is instrumented
+# too (the shared library is not).
+add_library(excavator_tomlplusplus INTERFACE)
+if(EXCAVATOR_SANITIZE OR EXCAVATOR_FUZZ)
+  target_include_directories(excavator_tomlplusplus SYSTEM INTERFACE ${TOMLPLUSPLUS_INCLUDE_DIRS})
+  target_compile_definitions(excavator_tomlplusplus INTERFACE TOML_HEADER_ONLY=1)
+else()
+  target_link_libraries(excavator_tomlplusplus INTERFACE PkgConfig::TOMLPLUSPLUS)
+endif()
 
-add_library(excavator_config_file STATIC config/config_file.cpp ${CMAKE_CURRENT_BINARY_DIR}/default_configuration.cpp)
-target_link_libraries(excavator_config_file PUBLIC excavator_firmware PRIVATE PkgConfig::TOMLPLUSPLUS)
+add_library(excavator_config_file STATIC config/config_file.cpp config/config_text_limits.cpp
+            ${CMAKE_CURRENT_BINARY_DIR}/default_configuration.cpp)
+target_link_libraries(excavator_config_file PUBLIC excavator_firmware PRIVATE excavator_tomlplusplus)
 excavator_target_defaults(excavator_config_file)
 
 # What every program's main() stands on (the controller's here, the plant's and the tools'

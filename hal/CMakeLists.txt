@@ -16,7 +16,7 @@ target_include_directories(excavator_hal_io INTERFACE $<BUILD_INTERFACE:${PROJEC
 target_link_libraries(excavator_hal_io INTERFACE excavator_protocol Eigen3::Eigen)
 
 add_library(excavator_hal_link STATIC link/controller_link.cpp link/plant_link.cpp link/link_support.cpp
-            link/bus_round_trip.cpp link/frame_packing.cpp)
+            link/bus_round_trip.cpp link/frame_packing.cpp link/frame_send_queue.cpp)
 target_link_libraries(excavator_hal_link PUBLIC excavator_hal_io excavator_protocol excavator_can)
 excavator_target_defaults(excavator_hal_link)
 

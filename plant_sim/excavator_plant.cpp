@@ -64,8 +64,8 @@ ExcavatorPlant::Derivative ExcavatorPlant::derivative(const MachineState& s, con
 void ExcavatorPlant::update_pose() {
   pose_link_ = model::link_angle_trig(state_.theta_rad);
   tip_m_ = model::tip_position_m(config_.model, pose_link_);
-  cutting_direction_ = model::bucket_cutting_direction(model::bucket_angle_rad(state_.theta_rad),
-                                                       config_.model.bucket_attack_offset_rad);
+  cutting_direction_ =
+      model::bucket_cutting_direction(model::bucket_angle_rad(pose_link_), config_.model.bucket_attack_offset_rad);
 }
 
 void ExcavatorPlant::update_soil_reaction() {

@@ -120,9 +120,14 @@ int main(int argc, char** argv) {
       json.key("last_command_step").integer(report.last_command_step);
       json.key("subintervals_from_last_command_to_lock").integer(report.lock_step - report.last_command_step);
       json.key("on_schedule_subintervals_without_command_at_lock").integer(report.quiet_subintervals_at_lock);
-      // Six significant digits, as this file has always carried it (an ostream's default).
-      const double ms_from_last_command_to_lock = static_cast<double>(report.lock_ns - report.last_command_ns) / 1e6;
-      json.key("ms_from_last_command_to_lock").number(ms_from_last_command_to_lock, 6);
+      // Six significant digits, as this file has always carried it (an ostream's default);
+      // null where the command's time was not read (lockstep, plant_node.hpp).
+      json.key("ms_from_last_command_to_lock");
+      if (report.last_command_ns < 0) {
+        json.null();
+      } else {
+        json.number(static_cast<double>(report.lock_ns - report.last_command_ns) / 1e6, 6);
+      }
       json.key("steps").integer(machine.steps());
       json.key("duplicate_syncs").integer(report.duplicate_syncs);
       json.key("skipped_syncs").integer(report.skipped_syncs);

@@ -11,7 +11,7 @@ namespace excavator::plant {
 
 struct PlantStepRecord {
   std::uint64_t step = 0;    ///< subinterval index (0 = the initial state)
-  std::int64_t time_ns = 0;  ///< loop clock when these sensors were published
+  std::int64_t time_ns = 0;  ///< loop clock when these sensors were published (lockstep: steps x subinterval)
   bool locked = false;
   MachineState state;
   PlaneVector tip_m = PlaneVector::Zero();

@@ -15,6 +15,14 @@ constexpr const char* kPlantHeader =
     "x_tip,z_tip,soil_depth,soil_load,ft,fn,fx,fz,tau2,tau3,tau4,f_boom,f_arm,f_bucket,soil_volume,bucket_mass";
 constexpr std::size_t kPlantColumns = 28;
 
+// The columns read back into integer fields, with the ranges of those fields.
+constexpr double kExact = program::kCsvExactIntegerLimit;
+constexpr program::CsvIntegerColumn kPlantIntegerColumns[] = {
+    {0, 0.0, kExact},      // step
+    {1, -kExact, kExact},  // time_ns
+    {2, 0.0, 1.0},         // locked
+};
+
 }  // namespace
 
 void write_plant_log(const std::filesystem::path& file, std::span<const PlantStepRecord> records) {
@@ -43,7 +51,7 @@ void write_plant_log(const std::filesystem::path& file, std::span<const PlantSte
 
 std::vector<PlantStepRecord> read_plant_log(const std::filesystem::path& file) {
   std::vector<PlantStepRecord> out;
-  for (const std::vector<double>& c : read_csv(file, kPlantColumns)) {
+  for (const std::vector<double>& c : read_csv(file, kPlantColumns, kPlantIntegerColumns)) {
     PlantStepRecord r;
     r.step = static_cast<std::uint64_t>(c[0]);
     r.time_ns = static_cast<std::int64_t>(c[1]);

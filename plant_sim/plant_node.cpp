@@ -30,7 +30,9 @@ void PlantNode::lock(hal::io::FaultCode reason, std::int64_t now_ns) {
   report_.lock_reason = reason;
   report_.lock_step = plant_.steps();
   report_.quiet_subintervals_at_lock = quiet_subintervals_;
-  report_.lock_ns = now_ns;
+  // In lockstep the loop's time may be an earlier reading (it reads the clock only where time
+  // matters): a lock is such a place, and the exit after it is timed from here.
+  report_.lock_ns = settings_.mode == PlantMode::lockstep ? clock_.now_ns() : now_ns;
   status_due_ = true;
 }
 
@@ -48,7 +50,7 @@ void PlantNode::handle(const PlantInputs& in, std::int64_t now_ns) {
     }
     ever_commanded_ = true;
     report_.last_command_step = plant_.steps();
-    report_.last_command_ns = now_ns;
+    report_.last_command_ns = now_ns;  // lockstep: -1 (not read) unless the clock was read for it
   }
 }
 
@@ -69,22 +71,30 @@ void PlantNode::maybe_send_status(bool force) {
   }
 }
 
+std::int64_t PlantNode::machine_time_ns() const {
+  return static_cast<std::int64_t>(plant_.steps()) * settings_.subinterval_ns;
+}
+
 bool PlantNode::should_exit(std::int64_t now_ns) const {
   return state_ == hal::io::PlantState::locked && now_ns - report_.lock_ns >= settings_.exit_after_lock_ns;
 }
 
 PlantRunReport PlantNode::run(const volatile std::sig_atomic_t* stop) {
+  const std::int64_t started_ns = clock_.now_ns();
   report_.exit = settings_.mode == PlantMode::realtime ? run_realtime(stop).exit : run_lockstep(stop).exit;
+  report_.loop.wall_ns = clock_.now_ns() - started_ns;
+  report_.loop.machine_ns = static_cast<std::int64_t>(report_.loop.ticks) * settings_.subinterval_ns;
   if (report_.exit == PlantExit::command_loss && report_.last_inputs.controller_status_seen &&
       report_.last_inputs.controller_state == hal::io::ControllerState::done) {
     report_.exit = PlantExit::dig_complete;
   }
   maybe_send_status(true);
+  io_.flush();
   return report_;
 }
 
 // Both loops read the clock once per pass and make one receive and one send call per tick
-// (or per lockstep burst): where a system call is expensive (user-mode Linux: ~0.1 ms each)
+// (or per lockstep burst: the sensor sets and the status frame go out together): where a system call is expensive (user-mode Linux: ~0.1 ms each)
 // that is what keeps 1 kHz possible.
 PlantRunReport PlantNode::run_realtime(const volatile std::sig_atomic_t* stop) {
   // Per subinterval: one timer wait, one receive and one send call, no clock read (the timer
@@ -93,8 +103,8 @@ PlantRunReport PlantNode::run_realtime(const volatile std::sig_atomic_t* stop) {
   PlantInputs in;
   ticker_.start(dt);
   publish(ticker_.origin_ns() - dt, true);
-  io_.flush();
   maybe_send_status(true);
+  io_.flush();
   for (;;) {
     if (*stop != 0) return report_.exit = PlantExit::stopped, report_;
     if (plant_.steps() >= settings_.max_steps) return report_.exit = PlantExit::max_steps, report_;
@@ -120,27 +130,32 @@ PlantRunReport PlantNode::run_realtime(const volatile std::sig_atomic_t* stop) {
       publish(scheduled, true);
       ++report_.loop.ticks;
     }
-    io_.flush();
     maybe_send_status(false);
+    io_.flush();  // the subinterval's sensor frames and the status, if due: one bus call
     const std::int64_t now = ticker_.origin_ns() + static_cast<std::int64_t>(plant_.steps()) * dt;
     if (should_exit(now)) return report_.exit = PlantExit::command_loss, report_;
   }
 }
 
 PlantRunReport PlantNode::run_lockstep(const volatile std::sig_atomic_t* stop) {
+  // The clock is read only where time matters: after a wait that timed out (a silence of
+  // lockstep_command_timeout, which locks the valves) and while locked (the exit is timed).
+  // An answered SYNC burst reads none: one system call less per sample period where system
+  // calls are expensive (docs/PERFORMANCE.md). The log's time is the machine's,
+  // steps x subinterval, as the bus log's in lockstep.
   PlantInputs in;
   std::int64_t now = clock_.now_ns();
-  std::int64_t last_input_ns = now;
   bool published_initial = false;
   maybe_send_status(true);
+  io_.flush();
   for (;;) {
     if (*stop != 0) return report_.exit = PlantExit::stopped, report_;
     if (plant_.steps() >= settings_.max_steps) return report_.exit = PlantExit::max_steps, report_;
-    const bool got = io_.wait_for_input(now + settings_.lockstep_command_timeout_ns);
-    now = clock_.now_ns();
+    const bool silence = !io_.wait_for_input(now + settings_.lockstep_command_timeout_ns, now);
+    const bool clock_read = silence || state_ == hal::io::PlantState::locked;
+    if (clock_read) now = clock_.now_ns();
     io_.drain(in);
-    if (got) last_input_ns = now;
-    handle(in, now);
+    handle(in, clock_read ? now : -1);
     if (in.syncs_received > 0) {
       const std::uint64_t wanted = in.last_sync_tick;
       const std::uint64_t have = plant_.steps();
@@ -150,7 +165,7 @@ PlantRunReport PlantNode::run_lockstep(const volatile std::sig_atomic_t* stop) {
         // The status goes first, so that the controller has it when the sensor set completes.
         if (!published_initial) {
           maybe_send_status(true);
-          publish(now, true);
+          publish(machine_time_ns(), true);
           published_initial = true;
         } else {
           ++report_.duplicate_syncs;
@@ -168,19 +183,19 @@ PlantRunReport PlantNode::run_lockstep(const volatile std::sig_atomic_t* stop) {
             lock(hal::io::FaultCode::command_timeout, now);
           }
           plant_.step();
-          publish(now, true);
+          publish(machine_time_ns(), true);
         }
         report_.loop.ticks += wanted - have;
       } else {
         ++report_.duplicate_syncs;
       }
-      io_.flush();
     }
-    if (state_ != hal::io::PlantState::locked && now - last_input_ns >= settings_.lockstep_command_timeout_ns &&
+    if (state_ != hal::io::PlantState::locked && silence &&
         (state_ == hal::io::PlantState::running || ever_commanded_)) {
       lock(hal::io::FaultCode::command_timeout, now);
     }
     maybe_send_status(false);
+    io_.flush();  // the answer to a SYNC burst (its sensor sets, the status if due): one bus call
     if (should_exit(now)) return report_.exit = PlantExit::command_loss, report_;
   }
 }

@@ -58,8 +58,10 @@ struct PlantRunReport {
   std::uint64_t lock_step = 0;          ///< subinterval at which the valves closed
   int quiet_subintervals_at_lock = 0;   ///< on-schedule subintervals without a command then
   std::uint64_t last_command_step = 0;  ///< subinterval of the last accepted command
-  std::int64_t last_command_ns = 0;     ///< and its time on the loop clock
-  std::int64_t lock_ns = 0;             ///< time of the lock on the loop clock
+  /// ... and its time on the loop clock; -1 where it was not read (lockstep reads the clock
+  /// only after a silence and while locked, not per SYNC burst).
+  std::int64_t last_command_ns = 0;
+  std::int64_t lock_ns = 0;  ///< time of the lock on the loop clock
   std::uint64_t duplicate_syncs = 0;
   std::uint64_t skipped_syncs = 0;  ///< SYNC ticks that jumped ahead (steps caught up)
   app::LoopStatistics loop;
@@ -81,6 +83,8 @@ class PlantNode {
   void publish(std::int64_t now_ns, bool log_it);
   void maybe_send_status(bool force);
   bool should_exit(std::int64_t now_ns) const;
+  /// steps × subinterval: the time the plant has simulated.
+  std::int64_t machine_time_ns() const;
   PlantRunReport run_realtime(const volatile std::sig_atomic_t* stop);
   PlantRunReport run_lockstep(const volatile std::sig_atomic_t* stop);
 

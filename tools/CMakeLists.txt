@@ -13,7 +13,7 @@ pkg_check_modules(TOMLPLUSPLUS REQUIRED IMPORTED_TARGET tomlplusplus)
 add_library(excavator_tool_support STATIC common/dig_record.cpp common/dig_report.cpp common/paper_reference.cpp
             ${CMAKE_CURRENT_BINARY_DIR}/paper_reference_toml.cpp)
 target_link_libraries(excavator_tool_support PUBLIC excavator_firmware excavator_plant excavator_program_support
-                      PRIVATE PkgConfig::TOMLPLUSPLUS)
+                      PRIVATE excavator_tomlplusplus)
 excavator_target_defaults(excavator_tool_support)
 
 add_library(excavator_simulation STATIC excavator_sim/simulation.cpp)
@@ -34,8 +34,14 @@ target_link_libraries(excavator-hil-report PRIVATE excavator_tool_support excava
                       excavator_config_file)
 excavator_target_defaults(excavator-hil-report)
 
+# The machine-time stamping of lockstep logs, a library of its own for its unit test.
+add_library(excavator_lockstep_timeline STATIC bus_recorder/lockstep_timeline.cpp)
+target_link_libraries(excavator_lockstep_timeline PUBLIC excavator_can excavator_protocol)
+excavator_target_defaults(excavator_lockstep_timeline)
+
 add_executable(excavator-bus-recorder bus_recorder/main.cpp)
-target_link_libraries(excavator-bus-recorder PRIVATE excavator_program_support excavator_hal_os)
+target_link_libraries(excavator-bus-recorder PRIVATE excavator_program_support excavator_hal_os
+                      excavator_lockstep_timeline)
 excavator_target_defaults(excavator-bus-recorder)
 
 # excavator-trace: reads candump logs with the DBC (decode, frames, stats, log); the one
@@ -43,6 +49,7 @@ excavator_target_defaults(excavator-bus-recorder)
 add_executable(excavator-trace
   excavator_trace/main.cpp
   excavator_trace/decode_command.cpp
+  excavator_trace/diff_command.cpp
   excavator_trace/frame_analysis.cpp
   excavator_trace/frames_command.cpp
   excavator_trace/id_selection.cpp

@@ -31,6 +31,7 @@ std::uint64_t run_realtime(const LoopSettings& s, LoopClock& clock, ControllerIo
     io.read_sensors(sensors);
     const TickActions actions = app.on_tick(tick, sensors, start_ns, catching_up);
     send_actions(actions, io, app, stats.subinterval_overruns);
+    io.flush();  // the command goes out now, not at the next read
     stats.wakeup_latency_us.record(static_cast<double>(late_ns) / kNsPerUs);
     std::int64_t end_ns = start_ns;
     if (actions.sample_tick) {
@@ -52,6 +53,12 @@ std::uint64_t run_realtime(const LoopSettings& s, LoopClock& clock, ControllerIo
   return tick;
 }
 
+// One in kComputeSampleEvery lockstep samples reads the clock a second time, after the
+// control step, to measure its compute time: the statistics stay representative while a
+// sample period costs one clock read, not two (a clock read is a system call on some targets,
+// 40-100 us inside user-mode Linux).
+constexpr std::uint64_t kComputeSampleEvery = 16;
+
 std::uint64_t run_lockstep(const LoopSettings& s, LoopClock& clock, ControllerIo& io, DigControllerApp& app,
                            LoopStatistics& stats) {
   const auto per_sample = static_cast<std::uint32_t>(s.subintervals_per_sample);
@@ -59,8 +66,10 @@ std::uint64_t run_lockstep(const LoopSettings& s, LoopClock& clock, ControllerIo
   std::uint64_t tick = 0;             // loop ticks, including those spent waiting for the plant
   std::uint32_t plant_tick = 0;       // the plant subinterval whose sensors come next
   std::uint32_t requested_up_to = 0;  // highest SYNC tick sent
+  std::uint64_t samples = 0;
   std::int64_t now_ns = clock.now_ns();
   std::int64_t requested_ns = now_ns;
+  std::int64_t previous_sample_ns = -1;
   bool asked_initial = false;
   for (; tick < s.max_ticks && !app.finished(); ++tick) {
     const ControllerState state = app.state();
@@ -76,21 +85,19 @@ std::uint64_t run_lockstep(const LoopSettings& s, LoopClock& clock, ControllerIo
         asked_initial = true;
       }
     } else if (active && plant_tick > requested_up_to) {
-      // The command for the sample just computed is on the bus: ask for the whole next
-      // sample period at once. The plant answers each SYNC in order, so the readings stay
-      // those of consecutive subintervals; only one round trip per sample remains.
+      // The command for the sample just computed is queued: ask for the whole next sample
+      // period with it, in one bus call. The plant answers each SYNC in order, so the readings
+      // stay those of consecutive subintervals; one round trip per sample remains.
       requested_ns = now_ns;
       const std::uint32_t last = plant_tick - plant_tick % per_sample + per_sample;
       io.send_syncs(requested_up_to + 1, last);
       requested_up_to = last;
     }
-    bool answered = false;
     bool plant_moved_on = false;
     if (active || waiting) {
       // The whole burst has one deadline, counted from when it was asked for.
       const SensorSetStatus set =
-          io.read_next_sensor_set(sensors, requested_ns + s.lockstep_reply_timeout_ns, plant_tick);
-      answered = set == SensorSetStatus::complete;
+          io.read_next_sensor_set(sensors, requested_ns + s.lockstep_reply_timeout_ns, now_ns, plant_tick);
       // A skipped set (one of its frames rejected) still means the plant produced that
       // subinterval: the next tick reads the next one, so both sides stay in step.
       plant_moved_on = set != SensorSetStatus::timeout;
@@ -98,19 +105,25 @@ std::uint64_t run_lockstep(const LoopSettings& s, LoopClock& clock, ControllerIo
     } else {
       io.read_sensors(sensors);
     }
-    // The clock is read on sample ticks only, not every tick (a clock read is a system call on
-    // some targets, ~40 µs inside user-mode Linux): the ticks between samples reuse it.
-    if (plant_tick % per_sample == 0) now_ns = clock.now_ns();
+    // The clock is read once per sample period, when the sample's sensors are in: the ticks
+    // between samples reuse it. The time between two such reads is the sample period's wall
+    // time (SYNC burst, the plant's answer, the control step), the lockstep "wake-up latency".
+    const bool sample_boundary = plant_tick % per_sample == 0;
+    if (sample_boundary) {
+      now_ns = clock.now_ns();
+      if (plant_moved_on && previous_sample_ns >= 0) {
+        stats.wakeup_latency_us.record(static_cast<double>(now_ns - previous_sample_ns) / kNsPerUs);
+      }
+      previous_sample_ns = plant_moved_on ? now_ns : -1;
+    }
     const TickActions actions = app.on_tick(tick, sensors, now_ns);
     send_actions(actions, io, app, 0);
     if (actions.sample_tick) {
-      const std::int64_t end_ns = clock.now_ns();
-      app.on_command_sent(end_ns);
-      stats.compute_us.record(static_cast<double>(end_ns - now_ns) / kNsPerUs);
-      now_ns = end_ns;
-    }
-    if (answered && actions.sample_tick) {
-      stats.wakeup_latency_us.record(static_cast<double>(now_ns - requested_ns) / kNsPerUs);
+      if (samples++ % kComputeSampleEvery == 0) {
+        const std::int64_t end_ns = clock.now_ns();
+        stats.compute_us.record(static_cast<double>(end_ns - now_ns) / kNsPerUs);
+      }
+      app.on_command_sent(now_ns);
     }
     ++stats.ticks;
     const ControllerState after = app.state();
@@ -118,10 +131,12 @@ std::uint64_t run_lockstep(const LoopSettings& s, LoopClock& clock, ControllerIo
         after == ControllerState::hold || after == ControllerState::dig || after == ControllerState::done;
     if (now_active && plant_moved_on) ++plant_tick;
     if (after == ControllerState::safe_hold) {
+      io.flush();  // the fault's status frame goes out before the pause
       now_ns = clock.now_ns();
       clock.sleep_until(now_ns + s.subinterval_ns);
     }
   }
+  io.flush();  // the last status frame
   return tick;
 }
 
@@ -129,8 +144,12 @@ std::uint64_t run_lockstep(const LoopSettings& s, LoopClock& clock, ControllerIo
 
 std::uint64_t run_control_loop(const LoopSettings& settings, LoopClock& clock, ControllerIo& io, DigControllerApp& app,
                                LoopStatistics& stats) {
-  return settings.mode == LoopMode::realtime ? run_realtime(settings, clock, io, app, stats)
-                                             : run_lockstep(settings, clock, io, app, stats);
+  const std::int64_t started_ns = clock.now_ns();
+  const std::uint64_t ticks = settings.mode == LoopMode::realtime ? run_realtime(settings, clock, io, app, stats)
+                                                                  : run_lockstep(settings, clock, io, app, stats);
+  stats.wall_ns = clock.now_ns() - started_ns;
+  stats.machine_ns = static_cast<std::int64_t>(ticks) * settings.subinterval_ns;
+  return ticks;
 }
 
 }  // namespace excavator::app

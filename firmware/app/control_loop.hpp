@@ -5,9 +5,11 @@
 /// no drift accumulates). A tick that starts late is run at once and counted; the next ones
 /// follow back to back until the loop is on schedule again (caught up, never skipped), with a
 /// yield in between so that peers delayed by the same hiccup can deliver their frames.
-/// Lockstep: tick k sends SYNC(k), waits for the plant's sensor frames of subinterval k (at
-/// most runtime.lockstep_reply_timeout_s; a missing answer counts as missing sensors), runs
-/// the tick and sends the command before SYNC(k+1): deterministic, as fast as the bus allows.
+/// Lockstep: after each sample's command the loop asks for the next sample period at once,
+/// SYNC(k+1)..SYNC(k+N) in the same bus call as the command, then runs tick k+1..k+N as the
+/// plant's sensor sets arrive (the burst waits at most runtime.lockstep_reply_timeout_s; a
+/// missing answer counts as missing sensors): deterministic, one round trip per sample, and
+/// one clock read per sample (a compute-time read on every 16th).
 ///
 /// No allocation and no OS call of its own: everything goes through LoopClock and ControllerIo.
 #include <cstdint>

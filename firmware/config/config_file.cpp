@@ -5,10 +5,12 @@
 #include <functional>
 #include <set>
 #include <sstream>
-#include <toml++/toml.h>
 #include <vector>
 
+#include "firmware/config/config_text_limits.hpp"
+#include "firmware/config/toml_library.hpp"
 #include "firmware/control/digging_controller.hpp"
+#include "firmware/control/gain_design.hpp"
 #include "firmware/model/hydraulic_cylinders.hpp"
 
 namespace excavator::config {
@@ -50,12 +52,15 @@ class Binder {
   }
 
   // The message names the file the offending key came from: the user's file when it sets
-  // that key (or, for a cross check, the key just read), else the built-in defaults.
+  // that key (or, for a cross check, the key just read), else the built-in defaults; and the
+  // line of the key in the user's file, when the user's file sets it or the related key.
   [[noreturn]] void fail(const std::string& key, const std::string& what, const std::string& related_key = "") const {
-    const bool from_user = user_.at_path(key).node() != nullptr ||
-                           (!related_key.empty() && user_.at_path(related_key).node() != nullptr) ||
-                           (key == current_key_ && current_source_ == source_);
-    throw ConfigError(key, (from_user ? source_ : std::string("built-in defaults")) + ": key '" + key + "' " + what);
+    const toml::node* in_user = user_.at_path(key).node();
+    if (in_user == nullptr && !related_key.empty()) in_user = user_.at_path(related_key).node();
+    const bool from_user = in_user != nullptr || (key == current_key_ && current_source_ == source_);
+    std::string where = from_user ? source_ : std::string("built-in defaults");
+    if (in_user != nullptr) where += ":" + std::to_string(in_user->source().begin.line);
+    throw ConfigError(key, where + ": key '" + key + "' " + what);
   }
 
   double number(std::initializer_list<std::string_view> paths, double min, double max, bool min_open = false) {
@@ -139,11 +144,13 @@ class Binder {
       if (const toml::table* sub = node.as_table()) {
         // An empty table that is not one of ours (a misspelled [modle]) is an error too.
         if (sub->empty() && defaults_.at_path(key).node() == nullptr) {
-          throw ConfigError(key, source_ + ": unknown table '[" + key + "]' (see config/default.toml for every key)");
+          throw ConfigError(key, source_ + ":" + std::to_string(sub->source().begin.line) + ": unknown table '[" + key +
+                                     "]' (see config/default.toml for every key)");
         }
         walk(*sub, key);
       } else if (known_.count(key) == 0) {
-        throw ConfigError(key, source_ + ": unknown key '" + key + "' (see config/default.toml for every key)");
+        throw ConfigError(key, source_ + ":" + std::to_string(node.source().begin.line) + ": unknown key '" + key +
+                                   "' (see config/default.toml for every key)");
       }
     }
   }
@@ -157,6 +164,15 @@ class Binder {
 };
 
 constexpr double kHuge = 1e12;
+
+// Timing ranges (config/default.toml [timing] and docs/RELIABILITY.md say why).
+constexpr double kMinSamplePeriod_s = 1e-4;
+constexpr double kMaxSamplePeriod_s = 1.0;
+constexpr double kMinSubinterval_s = 1e-5;
+constexpr double kMaxSubinterval_s = 0.1;
+constexpr int kMaxSubintervalsPerSample = 1000;
+constexpr double kMaxRunSubintervals = 1e6;
+constexpr double kMaxPlantWaitSubintervals = 3.6e6;
 
 // Binds one ExcavatorParameters from `prefix` ("model" or "plant.model"), falling back to
 // "model" for the plant so that [model] changes both machines.
@@ -260,12 +276,15 @@ void check_actuation_over_limits(Binder& b, const model::ExcavatorParameters& p,
                  (p.joint_limits.upper_rad(i) - p.joint_limits.lower_rad(i)) * s / static_cast<double>(kSteps);
       const model::CylinderState c = model::cylinder_state(p.hydraulics, theta);
       const double arm = c.moment_arm_m(i);
-      std::ostringstream where;
-      where << "(at joint angle " << theta(i) << " rad)";
-      if (!c.assembled) b.fail(prefix + ".hydraulics." + names[i], "geometry does not assemble " + where.str());
+      const auto where = [&] {
+        std::ostringstream text;
+        text << "(at joint angle " << theta(i) << " rad)";
+        return text.str();
+      };
+      if (!c.assembled) b.fail(prefix + ".hydraulics." + names[i], "geometry does not assemble " + where());
       if (std::abs(arm) < control::kMinimumMomentArm_m || (sign != 0.0 && arm * sign < 0.0)) {
         b.fail(prefix + ".hydraulics." + names[i],
-               "geometry gives no moment arm (dL/dθ crosses zero) within the joint limits " + where.str());
+               "geometry gives no moment arm (dL/dθ crosses zero) within the joint limits " + where());
       }
       sign = arm > 0.0 ? 1.0 : -1.0;
     }
@@ -281,6 +300,17 @@ model::SoilLayer bind_layer(Binder& b, const std::string& name) {
   return l;
 }
 
+std::string file_type_name(std::filesystem::file_type type) {
+  switch (type) {
+    case std::filesystem::file_type::directory: return "a directory";
+    case std::filesystem::file_type::fifo: return "a FIFO";
+    case std::filesystem::file_type::socket: return "a socket";
+    case std::filesystem::file_type::block: return "a block device";
+    case std::filesystem::file_type::character: return "a character device";
+    default: return "of another kind";
+  }
+}
+
 toml::table parse_table(std::string_view text, std::string_view source) {
   try {
     return toml::parse(text, source);
@@ -292,31 +322,69 @@ toml::table parse_table(std::string_view text, std::string_view source) {
   }
 }
 
-}  // namespace
-
-config::DigConfiguration load_dig_configuration_from_text(std::string_view user_toml, std::string_view source_name) {
-  const toml::table defaults = parse_table(default_configuration_toml(), "built-in defaults");
-  const toml::table user = parse_table(user_toml, source_name);
-  Binder b(user, defaults, std::string(source_name));
-  config::DigConfiguration c;
-
-  c.timing.sample_period_s = b.number({"timing.sample_period_s"}, 0.0, 10.0, true);
-  c.timing.subinterval_s = b.number({"timing.subinterval_s"}, 0.0, 10.0, true);
-  const double ratio = c.timing.sample_period_s / c.timing.subinterval_s;
-  if (!(ratio >= 1.0) || std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
-    b.fail("timing.sample_period_s", "must be a whole multiple (≥ 1) of timing.subinterval_s", "timing.subinterval_s");
+// [timing], with the ranges and cross checks that keep a run finite (config/default.toml).
+config::TimingConfig bind_timing(Binder& b) {
+  config::TimingConfig t;
+  t.sample_period_s = b.number({"timing.sample_period_s"}, kMinSamplePeriod_s, kMaxSamplePeriod_s);
+  t.subinterval_s = b.number({"timing.subinterval_s"}, kMinSubinterval_s, kMaxSubinterval_s);
+  const double ratio = t.sample_period_s / t.subinterval_s;
+  if (!(ratio >= 1.0 && ratio <= static_cast<double>(kMaxSubintervalsPerSample) + 0.5) ||
+      std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
+    b.fail("timing.sample_period_s",
+           "must be a whole multiple, 1 to " + std::to_string(kMaxSubintervalsPerSample) +
+               " times, of timing.subinterval_s",
+           "timing.subinterval_s");
   }
   const auto whole_samples = [&](std::string_view key) {
     const double seconds = b.number({key}, 0.0, 60.0);
-    const double samples = seconds / c.timing.sample_period_s;
+    const double samples = seconds / t.sample_period_s;
     if (std::abs(samples - std::round(samples)) > 1e-9 * (1.0 + samples)) {
       b.fail(std::string(key), "must be a whole number of timing.sample_period_s");
     }
     return static_cast<int>(std::lround(samples));
   };
-  c.timing.hold_before_dig_samples = whole_samples("timing.hold_before_dig_s");
-  c.timing.hold_after_dig_samples = whole_samples("timing.hold_after_dig_s");
+  t.hold_before_dig_samples = whole_samples("timing.hold_before_dig_s");
+  t.hold_after_dig_samples = whole_samples("timing.hold_after_dig_s");
+  return t;
+}
 
+// What one run simulates and logs, in samples and subintervals, checked against the bounds
+// that keep excavator-sim finite and excavator-plant's log allocatable.
+void check_run_length(Binder& b, const config::DigConfiguration& c) {
+  const double samples = c.trajectory.duration_s / c.timing.sample_period_s;
+  if (!(samples >= 1.0)) {
+    b.fail("trajectory.duration_s", "must last at least one timing.sample_period_s (the stroke needs a sample)",
+           "timing.sample_period_s");
+  }
+  const double run_subintervals = (samples + c.timing.hold_before_dig_samples + c.timing.hold_after_dig_samples) *
+                                  c.timing.subintervals_per_sample();
+  if (run_subintervals > kMaxRunSubintervals) {
+    b.fail("trajectory.duration_s",
+           "with timing.hold_before_dig_s and timing.hold_after_dig_s makes a run of " +
+               std::to_string(static_cast<long long>(run_subintervals)) + " subintervals; at most " +
+               std::to_string(static_cast<long long>(kMaxRunSubintervals)) + " are allowed",
+           "timing.subinterval_s");
+  }
+  // excavator-plant keeps a log record for every subinterval it may wait for the controller.
+  if (c.runtime.plant_wait_timeout_s / c.timing.subinterval_s > kMaxPlantWaitSubintervals) {
+    b.fail("runtime.plant_wait_timeout_s",
+           "spans more than " + std::to_string(static_cast<long long>(kMaxPlantWaitSubintervals)) +
+               " subintervals of timing.subinterval_s",
+           "timing.subinterval_s");
+  }
+}
+
+}  // namespace
+
+config::DigConfiguration load_dig_configuration_from_text(std::string_view user_toml, std::string_view source_name) {
+  check_config_text_limits(user_toml, source_name);
+  const toml::table user = parse_table(user_toml, source_name);
+  // The built-in text never changes: parsed once per process (a thread-safe local static).
+  static const toml::table defaults = parse_table(default_configuration_toml(), "built-in defaults");
+  Binder b(user, defaults, std::string(source_name));
+  config::DigConfiguration c;
+
+  c.timing = bind_timing(b);
   c.runtime.sensor_timeout_subintervals = static_cast<int>(b.integer({"runtime.sensor_timeout_subintervals"}, 1, 1000));
   c.runtime.command_timeout_subintervals =
       static_cast<int>(b.integer({"runtime.command_timeout_subintervals"}, 1, 1000));
@@ -348,10 +416,18 @@ config::DigConfiguration load_dig_configuration_from_text(std::string_view user_
                                         " samples; the firmware holds at most " +
                                         std::to_string(control::kMaxTrajectorySamples - 3));
   }
+  check_run_length(b, c);
 
   c.controller.transient.overshoot_fraction = b.number({"controller.overshoot_fraction"}, 0.0, 1.0, true);
   if (!(c.controller.transient.overshoot_fraction < 1.0)) b.fail(b.current_key(), "must be below 1");
-  c.controller.transient.settling_time_s = b.number({"controller.settling_time_s"}, 0.0, 1e3, true);
+  c.controller.transient.settling_time_s =
+      b.number({"controller.settling_time_s"}, config::kMinSettlingTime_s, config::kMaxSettlingTime_s);
+  const control::GainDesign gains = control::design_pd_gains(c.controller.transient);
+  if (gains.status != control::GainDesignStatus::ok || !std::isfinite(gains.gains.kp_1_s2) ||
+      !std::isfinite(gains.gains.kv_1_s)) {
+    b.fail("controller.settling_time_s", "with controller.overshoot_fraction gives no finite gains Kp, Kv",
+           "controller.overshoot_fraction");
+  }
   c.controller.force_gain_kf = b.vector<3>({"controller.force_gain_kf"}, -10.0, 10.0);
   c.controller.reduced_model = b.boolean({"controller.reduced_model"});
   c.controller.expected_soil = b.choice({"controller.expected_soil"}, {"silty_clay", "none"}) == "none"
@@ -372,11 +448,33 @@ config::DigConfiguration load_dig_configuration_from_text(std::string_view user_
 
 config::DigConfiguration load_dig_configuration(const std::optional<std::filesystem::path>& user_file) {
   if (!user_file) return load_dig_configuration_from_text("", "built-in defaults");
+  const std::string name = user_file->string();
+  // stat before open: opening a FIFO would block until a writer comes, and a directory opens
+  // as an empty stream on Linux.
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::status(*user_file, error);
+  if (error || status.type() == std::filesystem::file_type::not_found) {
+    throw ConfigError("", name + ": cannot open the configuration file (" +
+                              (error ? error.message() : std::string("no such file")) + ")");
+  }
+  if (status.type() != std::filesystem::file_type::regular) {
+    throw ConfigError(
+        "", name + ": not a regular file (" + file_type_name(status.type()) + "); --config takes a TOML file");
+  }
+  const std::uintmax_t size = std::filesystem::file_size(*user_file, error);
+  if (!error && size > kMaxConfigFileBytes) {
+    throw ConfigError("", name + ": " + std::to_string(size) + " bytes; a configuration file is at most " +
+                              std::to_string(kMaxConfigFileBytes) + " bytes (1 MiB)");
+  }
   std::ifstream in(*user_file, std::ios::binary);
-  if (!in) throw ConfigError("", user_file->string() + ": cannot open the configuration file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return load_dig_configuration_from_text(text.str(), user_file->string());
+  if (!in) throw ConfigError("", name + ": cannot open the configuration file");
+  // At most one byte more than the limit is read, so a file that grew since stat() is refused
+  // by the text check without being read whole.
+  std::string text(kMaxConfigFileBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad()) throw ConfigError("", name + ": cannot read the configuration file");
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  return load_dig_configuration_from_text(text, name);
 }
 
 }  // namespace excavator::config

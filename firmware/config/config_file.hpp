@@ -3,12 +3,16 @@
 /// user's file. Runs once at start-up (it allocates and may throw); never in the control loop.
 ///
 /// Rules, so that a wrong file is never half-understood:
+/// - the file must be a regular file (not a directory or a FIFO) of at most 1 MiB, and its
+///   text passes check_config_text_limits() (config_text_limits.hpp: UTF-8, non-ASCII only in
+///   comments, bounded nesting) before the TOML parser sees it;
 /// - every key of the user's file must be one the default file has (a typo is an error);
 /// - every value is type- and range-checked, and cross-checked (joint limits ordered, rod
 ///   thinner than bore, Γ invertible over the joint ranges, whole subintervals per sample, …);
 /// - `[model]` keys set the controller's model and the plant alike; `[plant.model]` keys set the
 ///   plant alone.
-/// A failure throws ConfigError naming the file, the key and what was wrong.
+/// A failure throws ConfigError naming the file, the line (where the file has the key), the
+/// key and what was wrong.
 #include <filesystem>
 #include <optional>
 #include <stdexcept>

@@ -52,6 +52,11 @@ struct SoilConfig {
 
 enum class ExpectedSoil { silty_clay, none };
 
+/// The settling times controller.settling_time_s and excavator-gains accept: shorter than 1 ms
+/// asks for gains no sampled loop can realise (and 1e-300 s gives infinite ones).
+inline constexpr double kMinSettlingTime_s = 1e-3;
+inline constexpr double kMaxSettlingTime_s = 1e3;
+
 struct ControllerConfig {
   control::TransientSpec transient;
   model::JointVector force_gain_kf = model::JointVector::Zero();

@@ -53,11 +53,10 @@ ControlOutput DiggingController::step(const TrajectorySample& desired, const Joi
   const model::CylinderForces u_primary = tau_ff.cwiseQuotient(cyl_d.moment_arm_m);
 
   // Secondary PD position–force controller, Eq. (10). At θ only D and the Jacobian are
-  // needed: the differences' cosines, no sines.
-  const double bucket_angle = model::bucket_angle_rad(measured.theta_rad);
-  const PlaneVector force =
-      model::sensor_to_tip_force(measured.bucket_force, bucket_angle, nominal_.bucket_attack_offset_rad);
+  // needed: the differences' cosines, no sines. The sensor's frame turns with θ234 = φ4.
   const model::ConfigurationTrig trig = model::configuration_trig(measured.theta_rad, model::PairSines::omitted);
+  const PlaneVector force = model::sensor_to_tip_force(measured.bucket_force, model::bucket_angle_rad(trig.link),
+                                                       nominal_.bucket_attack_offset_rad);
   const model::TipJacobian jacobian = model::tip_jacobian(nominal_, trig.link);
   const JointVector load = -(jacobian.transpose() * force);
   const JointVector e = measured.theta_rad - desired.theta_rad;

@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <string>
+#include <sys/utsname.h>
 #include <vector>
 
 #include "firmware/app/control_loop.hpp"
@@ -53,6 +55,14 @@ options:
 exit codes: 0 dig done; 2 bad option or configuration; 3 the dig ended in safe hold (a fault);
             4 output not written; 5 the CAN interface cannot be opened.
 )";
+
+/// The machine uname(2) reports for this process ("x86_64", "aarch64", "armv7l"; under
+/// qemu-user the emulated one), for controller.json: which processor ran the controller.
+/// "unknown" if uname fails, which Linux documents only for an invalid buffer.
+std::string machine_name() {
+  utsname names{};
+  return ::uname(&names) == 0 ? std::string(names.machine) : std::string("unknown");
+}
 
 }  // namespace
 
@@ -128,6 +138,7 @@ int main(int argc, char** argv) {
       json.begin_object();
       json.key("mode").string(mode_name);
       json.key("scenario").string(scenario_name);
+      json.key("controller_machine").string(machine_name());
       json.key("state").string(hal::io::to_string(dig.state()));
       json.key("fault").string(hal::io::to_string(dig.fault()));
       json.key("fault_tick").integer(dig.fault_tick());

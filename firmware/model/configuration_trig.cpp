@@ -29,7 +29,8 @@ JointVector pair_differences(const JointVector& phi) {
 
 LinkAngleTrig link_angle_trig(const JointVector& theta_rad) {
   // The same sums as kinematics.cpp and dynamics.cpp have always formed: φ3 = θ2 + θ3, then
-  // φ4 = φ3 + θ4 (= θ.sum(), which Eigen adds in the same order).
+  // φ4 = φ3 + θ4, in this order on every target (bucket_angle_rad(θ) adds alike; Eigen's θ.sum()
+  // does only where it vectorises).
   const double phi2 = theta_rad(0);
   const double phi3 = phi2 + theta_rad(1);
   const double phi4 = phi3 + theta_rad(2);

@@ -34,7 +34,9 @@ PlaneVector tip_position_m(const ExcavatorParameters& p, const JointVector& thet
   return tip_position_m(p, link_angle_trig(theta_rad));
 }
 
-double bucket_angle_rad(const JointVector& theta_rad) { return theta_rad.sum(); }
+// Added in sequence, (θ2 + θ3) + θ4, as link_angle_trig() forms φ4: Eigen's sum() adds in that
+// order only where it vectorises (x86-64, aarch64); its scalar reduction (armhf) pairs θ3 + θ4 first.
+double bucket_angle_rad(const JointVector& theta_rad) { return (theta_rad(0) + theta_rad(1)) + theta_rad(2); }
 
 TipJacobian tip_jacobian(const ExcavatorParameters& p, const JointVector& theta_rad) {
   return tip_jacobian(p, link_angle_trig(theta_rad));

@@ -19,7 +19,8 @@ namespace excavator::model {
 /// Joint 4 (the arm tip, where the bucket turns) in m.
 [[nodiscard]] PlaneVector wrist_position_m(const ExcavatorParameters& p, const JointVector& theta_rad);
 
-/// θ234: the absolute angle of the line joint 4 → bucket tip, rad.
+/// θ234: the absolute angle of the line joint 4 → bucket tip, rad, added as (θ2 + θ3) + θ4 on
+/// every target (bit for bit link_angle_trig(θ).angle_rad(2)).
 [[nodiscard]] double bucket_angle_rad(const JointVector& theta_rad);
 
 /// ∂(x_tip, z_tip)/∂θ, m/rad. Maps joint rates to tip velocity and, transposed, a tip force

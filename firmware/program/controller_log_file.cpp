@@ -13,6 +13,20 @@ constexpr const char* kControllerHeader =
     "fx_d,fz_d,fx_meas,fz_meas,saturated";
 constexpr std::size_t kControllerColumns = 29;
 
+// The columns read back into integer fields, with the ranges of those fields (a double holds
+// every integer up to 2^53, so no written count or time is refused).
+constexpr double kExact = kCsvExactIntegerLimit;
+constexpr CsvIntegerColumn kControllerIntegerColumns[] = {
+    {0, -kExact, kExact},     // task_sample
+    {1, -kExact, kExact},     // plan_sample
+    {2, 0.0, kExact},         // tick
+    {3, -kExact, kExact},     // source_tick
+    {4, -kExact, kExact},     // time_ns
+    {5, 0.0, 255.0},          // state (hal::io::ControllerState, 8 bits)
+    {17, 0.0, 2147483647.0},  // status (control::ControlStatus)
+    {28, 0.0, 3.0},           // saturated: how many of the three cylinders
+};
+
 }  // namespace
 
 void write_controller_log(const std::filesystem::path& file, std::span<const app::ControllerSampleRecord> records) {
@@ -42,7 +56,7 @@ void write_controller_log(const std::filesystem::path& file, std::span<const app
 
 std::vector<app::ControllerSampleRecord> read_controller_log(const std::filesystem::path& file) {
   std::vector<app::ControllerSampleRecord> out;
-  for (const std::vector<double>& c : read_csv(file, kControllerColumns)) {
+  for (const std::vector<double>& c : read_csv(file, kControllerColumns, kControllerIntegerColumns)) {
     app::ControllerSampleRecord r;
     r.task_sample = static_cast<std::int64_t>(c[0]);
     r.plan_sample = static_cast<std::int64_t>(c[1]);

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <fstream>
+#include <span>
 #include <vector>
 
 namespace excavator::program {
@@ -26,8 +27,24 @@ class CsvWriter {
   bool first_ = true;
 };
 
-/// Every data row of `file` (after its header) as numbers; each row must have `columns` cells,
-/// each a number (strtod), else the error names the file, the line and the cell.
-[[nodiscard]] std::vector<std::vector<double>> read_csv(const std::filesystem::path& file, std::size_t columns);
+/// A column whose cells must be whole numbers within [min, max]: the reader checks them, so
+/// that the caller's conversion to an integer type is defined (NaN, inf or 1e300 cast to an
+/// integer is undefined behaviour). `index` counts from 0.
+struct CsvIntegerColumn {
+  std::size_t index = 0;
+  double min = 0.0;
+  double max = 0.0;
+};
+
+/// Largest magnitude a double holds every integer up to (2^53): the range of a 64-bit count
+/// or time written through CsvWriter::value.
+inline constexpr double kCsvExactIntegerLimit = 9007199254740992.0;
+
+/// Every data row of `file` (after its header) as numbers. Each row must have `columns` cells,
+/// each a whole number in the text CsvWriter writes (decimal or exponent form, "nan", "inf";
+/// nothing after it), and the cells of `integer_columns` whole numbers in their ranges; else
+/// the error names the file, the line, the column (number and header name) and the cell.
+[[nodiscard]] std::vector<std::vector<double>> read_csv(const std::filesystem::path& file, std::size_t columns,
+                                                        std::span<const CsvIntegerColumn> integer_columns = {});
 
 }  // namespace excavator::program

@@ -23,6 +23,10 @@ void write_loop_statistics(JsonWriter& json, const app::LoopStatistics& stats) {
   write_histogram(json, stats.compute_us);
   json.key("subinterval_overruns").integer(stats.subinterval_overruns);
   json.key("sample_deadline_misses").integer(stats.sample_deadline_misses);
+  json.key("wall_s").number(static_cast<double>(stats.wall_ns) / 1e9);
+  // 0 for a loop that took no measurable time (it did not run).
+  json.key("realtime_factor")
+      .number(stats.wall_ns > 0 ? static_cast<double>(stats.machine_ns) / static_cast<double>(stats.wall_ns) : 0.0);
   json.end_object();
 }
 

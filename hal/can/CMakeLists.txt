@@ -10,7 +10,7 @@ add_library(excavator_can STATIC
   id_filter.cpp
   virtual_bus.cpp)
 if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
-  target_sources(excavator_can PRIVATE linux/socket_can_bus.cpp)
+  target_sources(excavator_can PRIVATE linux/raw_can_socket.cpp linux/socket_can_bus.cpp linux/socket_can_capture.cpp)
 endif()
 target_include_directories(excavator_can PUBLIC ${PROJECT_SOURCE_DIR})
 # VirtualBus locks a std::mutex and waits on a std::condition_variable.

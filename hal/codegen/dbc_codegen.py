@@ -20,8 +20,12 @@ is run by CMake at build time (hal/protocol/CMakeLists.txt) and
 It refuses (exit 2, "file:line: error: ...") every DBC feature the codec does not implement
 rather than generating something subtly different: extended or wider than 11-bit IDs, CAN FD
 lengths, multiplexing, float signals, environment variables, limits off the scale grid or
-wider than the field, overlapping signals, frames without the E2E header, and so on
-(tests/hal_protocol/test_dbc_codegen.py has one case each).
+wider than the field, overlapping signals, frames without the E2E header, and so on; and,
+the same way, any input it cannot turn into a header that compiles: bytes that are not UTF-8,
+numbers beyond 40 digits or 1e+-300, attributes of the wrong type or outside their BA_DEF_
+range, type names C++ or its standard headers reserve, two signals that make one member, a
+comment line that would end in a backslash (tests/hal_protocol/test_dbc_codegen.py has one
+case each; tests/fuzz/dbc_codegen_fuzz.py mutates the DBC at random to look for more).
 
 Usage: dbc_codegen.py DBC [--header OUT --namespace NS] [--bus-load [--markdown]
                           [--max-load-percent P]] [--check-doc DOC | --update-doc DOC]
@@ -60,6 +64,29 @@ CPP_KEYWORDS = frozenset(
     "register reinterpret_cast requires return short signed sizeof static static_assert "
     "static_cast struct switch template this thread_local throw true try typedef typeid "
     "typename union unsigned using virtual void volatile wchar_t while xor xor_eq".split())
+
+
+# Names a generated struct or enum may not take although they are not keywords: the types and
+# the macros of the standard headers the generated header includes (a struct named size_t or
+# an enum named INT8_MAX does not compile), and the identifiers C++ reserves ([lex.name]).
+CPP_STD_NAMES = frozenset(
+    "std size_t ptrdiff_t nullptr_t max_align_t byte int8_t int16_t int32_t int64_t uint8_t "
+    "uint16_t uint32_t uint64_t intptr_t uintptr_t intmax_t uintmax_t array span string_view "
+    "tuple type_identity numeric_limits NULL offsetof".split())
+_STD_MACRO_RE = re.compile(r"U?INT(?:\d+|PTR|MAX|_FAST\d+|_LEAST\d+)_(?:MIN|MAX|C)|U?INT\d+_C|U?INTMAX_C"
+                           r"|SIZE_MAX|PTRDIFF_(?:MIN|MAX)|SIG_ATOMIC_(?:MIN|MAX)|WCHAR_(?:MIN|MAX)"
+                           r"|WINT_(?:MIN|MAX)|__\w*|_[A-Z]\w*|\w*__\w*")
+
+
+def cpp_name_problem(name: str) -> str | None:
+    """Why `name` cannot name a generated C++ type, or None if it can."""
+    if name in CPP_KEYWORDS:
+        return "is a C++ keyword"
+    if name in CPP_STD_NAMES or _STD_MACRO_RE.fullmatch(name):
+        return "is a name of the C++ standard library or reserved by C++"
+    if name in RESERVED_CPP_NAMES:
+        return "is a name of hal/protocol"
+    return None
 
 
 class DbcError(Exception):
@@ -122,6 +149,7 @@ class Signal:
     receivers: list[str]
     line: int
     comment: str = ""
+    comment_line: int = 0  # line of the CM_ statement, for messages about it
     values: dict[int, str] = field(default_factory=dict)
     values_line: int = 0  # line of the VAL_ statement, for messages about it
     # Filled in by validate():
@@ -173,6 +201,7 @@ class Message:
     line: int
     signals: list[Signal] = field(default_factory=list)
     comment: str = ""
+    comment_line: int = 0
     attributes: dict[str, object] = field(default_factory=dict)
     attribute_lines: dict[str, int] = field(default_factory=dict)  # BA_ lines, for messages
 
@@ -198,6 +227,8 @@ class AttributeDef:
     enum_values: list[str]
     default: object = None
     line: int = 0
+    minimum: Fraction | None = None  # INT, HEX, FLOAT: the BA_DEF_ range ("0 0": none)
+    maximum: Fraction | None = None
 
 
 @dataclass
@@ -236,10 +267,28 @@ class Network:
 # --------------------------------------------------------------------------------------------
 # Parser
 
+# Numbers the DBC may write. Exact arithmetic (Fraction) on "1e99999999" would build an integer
+# of a hundred million digits; every value must also survive the conversion to a C++ double.
+MAX_NUMBER_DIGITS = 40
+MAX_DECIMAL_EXPONENT = 300
+MAX_MAGNITUDE = Fraction(10) ** MAX_DECIMAL_EXPONENT
+
+
 def _number(token: Token, path: str) -> Fraction:
     if token.kind != "number":
         raise DbcError(f"{path}:{token.line}: error: expected a number, got {token.text!r}")
-    return Fraction(token.text)
+    mantissa, _, exponent = token.text.lower().partition("e")
+    digits = mantissa.lstrip("+-").replace(".", "").lstrip("0")
+    exponent_digits = exponent.lstrip("+-").lstrip("0")
+    if (len(digits) > MAX_NUMBER_DIGITS or len(exponent_digits) > 3
+            or (exponent_digits and int(exponent_digits) > MAX_DECIMAL_EXPONENT)):
+        raise DbcError(f"{path}:{token.line}: error: number {token.text[:48]!r} is out of range (at most "
+                       f"{MAX_NUMBER_DIGITS} digits and a decimal exponent within +-{MAX_DECIMAL_EXPONENT})")
+    value = Fraction(token.text)
+    if abs(value) > MAX_MAGNITUDE or (value != 0 and abs(value) < 1 / MAX_MAGNITUDE):
+        raise DbcError(f"{path}:{token.line}: error: number {token.text!r} is out of range "
+                       f"(magnitude 1e-{MAX_DECIMAL_EXPONENT}..1e{MAX_DECIMAL_EXPONENT})")
+    return value
 
 
 def _integer(token: Token, path: str) -> int:
@@ -247,6 +296,12 @@ def _integer(token: Token, path: str) -> int:
     if value.denominator != 1:
         raise DbcError(f"{path}:{token.line}: error: expected an integer, got {token.text!r}")
     return int(value)
+
+
+# The attributes the generator reads, with the types it can read them as.
+ATTRIBUTE_KINDS = {"GenMsgCycleTime": ("INT", "HEX"), "E2EDataID": ("INT", "HEX"),
+                   "Baudrate": ("INT", "HEX"), "ProtocolMajorVersion": ("INT", "HEX"),
+                   "HilLockstepOnly": ("ENUM",)}
 
 
 class Parser:
@@ -391,11 +446,13 @@ class Parser:
             self.net.comment = body[0].text
         elif len(body) == 3 and body[0].text == "BU_":
             self.net.node_comments[body[1].text] = body[2].text
-        elif len(body) == 3 and body[0].text == "BO_":
-            self.net.message(_integer(body[1], self.path), keyword.line).comment = body[2].text
-        elif len(body) == 4 and body[0].text == "SG_":
+        elif len(body) == 3 and body[0].text == "BO_" and body[2].kind == "string":
             msg = self.net.message(_integer(body[1], self.path), keyword.line)
-            self._signal(msg, body[2].text, keyword).comment = body[3].text
+            msg.comment, msg.comment_line = body[2].text, keyword.line
+        elif len(body) == 4 and body[0].text == "SG_" and body[3].kind == "string":
+            msg = self.net.message(_integer(body[1], self.path), keyword.line)
+            sig = self._signal(msg, body[2].text, keyword)
+            sig.comment, sig.comment_line = body[3].text, keyword.line
         else:
             raise self._error(keyword, "unsupported CM_ form")
 
@@ -416,8 +473,23 @@ class Parser:
         enum_values = [x.text for x in body[2:] if x.kind == "string"] if kind == "ENUM" else []
         if kind not in ("INT", "HEX", "FLOAT", "STRING", "ENUM"):
             raise self._error(keyword, f"unknown attribute type {kind}")
-        self.net.attribute_defs[body[0].text] = AttributeDef(scope, body[0].text, kind,
-                                                             enum_values, line=keyword.line)
+        wanted = ATTRIBUTE_KINDS.get(body[0].text)
+        if wanted is not None and kind not in wanted:
+            raise self._error(keyword, f"attribute {body[0].text} must be defined as {' or '.join(wanted)}, "
+                                       f"not {kind}")
+        if body[0].text == "HilLockstepOnly" and sorted(enum_values) != ["No", "Yes"]:
+            raise self._error(keyword, 'attribute HilLockstepOnly must be ENUM "No","Yes"')
+        definition = AttributeDef(scope, body[0].text, kind, enum_values, line=keyword.line)
+        if kind in ("INT", "HEX", "FLOAT"):
+            if len(body) != 4:
+                raise self._error(keyword, f"expected BA_DEF_ [scope] \"{body[0].text}\" {kind} <min> <max>")
+            low, high = _number(body[2], self.path), _number(body[3], self.path)
+            if low > high:
+                raise self._error(keyword, f"attribute {body[0].text}: minimum {body[2].text} above maximum "
+                                           f"{body[3].text}")
+            if (low, high) != (0, 0):
+                definition.minimum, definition.maximum = low, high
+        self.net.attribute_defs[body[0].text] = definition
 
     def _attribute_value(self, definition: AttributeDef, token: Token) -> object:
         if definition.kind == "STRING":
@@ -431,7 +503,14 @@ class Parser:
             if not 0 <= index < len(definition.enum_values):
                 raise self._error(token, f"index {index} out of range for {definition.name}")
             return definition.enum_values[index]
-        return _number(token, self.path)
+        value = _number(token, self.path)
+        if definition.kind in ("INT", "HEX") and value.denominator != 1:
+            raise self._error(token, f"{definition.name} is an {definition.kind} attribute, got {token.text!r}")
+        if definition.minimum is not None and not definition.minimum <= value <= definition.maximum:
+            raise self._error(token, f"{definition.name} = {token.text} outside its BA_DEF_ range "
+                                     f"{decimal(definition.minimum)}..{decimal(definition.maximum)} "
+                                     f"(line {definition.line})")
+        return value
 
     def _parse_BA_DEF_DEF_(self, keyword: Token) -> None:
         body = self._until_semicolon()
@@ -481,7 +560,13 @@ class Parser:
 
 
 def parse_dbc(path: Path) -> Network:
-    text = path.read_text(encoding="utf-8")
+    data = path.read_bytes()
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as error:
+        line = data[:error.start].count(b"\n") + 1
+        raise DbcError(f"{path}:{line}: error: not UTF-8 (byte {data[error.start]:#04x}); "
+                       "the DBC must be UTF-8 text") from None
     net = Parser(text, str(path)).parse()
     validate(net)
     return net
@@ -496,10 +581,19 @@ def validate(net: Network) -> None:
 
     if not net.messages:
         fail(1, "no BO_ messages")
+    baudrate = net.network_attribute("Baudrate")
+    if baudrate is not None and not (baudrate > 0 and Fraction(baudrate).denominator == 1
+                                     and baudrate <= 1 << 32):
+        fail(net.attribute_defs["Baudrate"].line, f"Baudrate must be a positive number of bit/s, got "
+                                                  f"{decimal(Fraction(baudrate))}")
     ids: dict[int, str] = {}
     names: set[str] = set()
     data_ids: dict[int, str] = {}
     major = net.network_attribute("ProtocolMajorVersion")
+    if major is not None and not (0 <= major <= 15 and Fraction(major).denominator == 1):
+        fail(net.attribute_defs["ProtocolMajorVersion"].line,
+             f"ProtocolMajorVersion must be an integer 0..15 (the high nibble of every E2E data ID), "
+             f"got {decimal(Fraction(major))}")
     for msg in net.messages:
         where = msg.line
         if msg.can_id > MAX_STANDARD_ID:
@@ -509,8 +603,9 @@ def validate(net: Network) -> None:
         ids[msg.can_id] = msg.name
         if msg.name in names:
             fail(where, f"message name {msg.name} used twice")
-        if msg.name in RESERVED_CPP_NAMES or msg.name in CPP_KEYWORDS:
-            fail(where, f"message name {msg.name} would clash with a name of hal/protocol or C++")
+        if (problem := cpp_name_problem(msg.name)) is not None:
+            fail(where, f"message name {msg.name} would clash with a name of hal/protocol or C++: it "
+                        f"{problem}")
         names.add(msg.name)
         if not 2 <= msg.dlc <= MAX_CLASSICAL_DLC:
             fail(where, f"{msg.name}: DLC {msg.dlc} outside 2..8 (E2E header needs 2 bytes)")
@@ -536,14 +631,32 @@ def validate(net: Network) -> None:
     validate_value_tables(net, fail)
 
 
+def comment_problem(comment: str) -> str | None:
+    """Why `comment` cannot become a generated /// comment, or None."""
+    if any(word.endswith("\\") for word in comment.split()):
+        # A // comment line ending in a backslash continues onto the next generated line.
+        return "has a word ending in a backslash, which would comment out the generated code after it"
+    return None
+
+
 def validate_signals(net: Network, msg: Message, fail) -> None:
     occupied: dict[int, str] = {}
     signal_names: set[str] = set()
+    members: dict[str, str] = {}
+    if (problem := comment_problem(msg.comment)) is not None:
+        fail(msg.comment_line, f"{msg.name}: the CM_ comment {problem}")
     for sig in msg.signals:
         label = f"{msg.name}.{sig.name}"
         if sig.name in signal_names:
             fail(sig.line, f"{label}: signal name used twice in the message")
         signal_names.add(sig.name)
+        if (problem := comment_problem(sig.comment)) is not None:
+            fail(sig.comment_line, f"{label}: the CM_ comment {problem}")
+        if sig.name not in E2E_LAYOUT:
+            member = member_name(net, sig)
+            if member in members:
+                fail(sig.line, f"{label}: becomes the C++ member {member}, like {msg.name}.{members[member]}")
+            members[member] = sig.name
         if not 1 <= sig.length <= 64:
             fail(sig.line, f"{label}: length {sig.length} outside 1..64")
         if not 0 <= sig.start <= 63:
@@ -589,6 +702,8 @@ def validate_signals(net: Network, msg: Message, fail) -> None:
         if sig.kind == "scaled" and max(abs(sig.raw_min), abs(sig.raw_max)) > 1 << 53:
             fail(sig.line, f"{label}: a scaled signal's raw range must lie within +-2^53, "
                            "where a double still holds every integer")
+        if any(abs(raw * sig.scale + sig.offset) > MAX_MAGNITUDE for raw in (sig.raw_min, sig.raw_max)):
+            fail(sig.line, f"{label}: the physical range (raw * scale + offset) exceeds 1e{MAX_DECIMAL_EXPONENT}")
         if sig.values and sig.kind != "enum":
             fail(sig.line, f"{label}: internal: value table on a non-enum")
         if sig.values and not (sig.scale == 1 and sig.offset == 0):
@@ -618,6 +733,9 @@ def validate_value_tables(net: Network, fail) -> None:
             if sig.name in message_names or sig.name in RESERVED_CPP_NAMES:
                 fail(sig.values_line, f"{msg.name}.{sig.name}: the C++ enum {sig.name} would clash "
                                       "with a message or a name of hal/protocol")
+            if (problem := cpp_name_problem(sig.name)) is not None:
+                fail(sig.values_line, f"{msg.name}.{sig.name}: a VAL_ table makes {sig.name} a C++ enum, "
+                                      f"but {sig.name} {problem}")
             first = tables.setdefault(sig.name, sig)
             if first is not sig and (first.values != sig.values or first.length != sig.length
                                      or first.signed != sig.signed):
@@ -698,7 +816,11 @@ def cpp_uint64(value: int) -> str:
 
 
 def cpp_string(text: str) -> str:
-    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
+    """A C++ string literal of `text`: quotes, backslashes and control characters escaped (octal,
+    three digits, so that no following character can extend the escape)."""
+    escaped = "".join("\\" + c if c in '"\\' else f"\\{ord(c):03o}" if ord(c) < 0x20 or ord(c) == 0x7F
+                      else c for c in text)
+    return '"' + escaped + '"'
 
 
 def integer_type(length: int, signed: bool) -> str:

@@ -55,20 +55,30 @@ struct ControllerStatusReport {
 class ControllerIo {
  public:
   virtual ~ControllerIo() = default;
-  /// Real time: drains every frame received since the last call, non-blocking.
+  /// Real time: flushes, then drains every frame received since the last call, non-blocking.
   virtual void read_sensors(SensorSnapshot& out) = 0;
-  /// Lockstep: receives frames until the complete sensor set of plant subinterval
+  /// Lockstep: flushes, then receives frames until the complete sensor set of plant subinterval
   /// `subinterval` (its encoder and force frames) has been taken, a frame of a later
   /// subinterval shows that this one will not complete (a frame of it was rejected), or
   /// `deadline_ns` (on the loop's clock) has passed; hands over like read_sensors(). Frames
   /// of later subintervals, which a pipelined plant may already have sent, stay queued (or
-  /// staged, for the one that showed the wanted set incomplete).
-  virtual SensorSetStatus read_next_sensor_set(SensorSnapshot& out, std::int64_t deadline_ns,
+  /// staged, for the one that showed the wanted set incomplete). `now_ns` is the loop clock
+  /// as the caller last read it (not after this call): the first wait is measured from it,
+  /// so that a call that finds its set already received, or waits once, reads no clock (a
+  /// clock read is a system call on some targets).
+  virtual SensorSetStatus read_next_sensor_set(SensorSnapshot& out, std::int64_t deadline_ns, std::int64_t now_ns,
                                                std::uint64_t subinterval) = 0;
+  /// The send calls queue their frames, in call order; flush() puts them on the bus, so that
+  /// one tick's or one lockstep sample's frames take one bus call (one system call on
+  /// SocketCAN). The real-time loop flushes at the end of each tick; both reads flush first,
+  /// so in lockstep a sample's command, status and the next SYNC burst go out together, just
+  /// before the wait for the plant's answer.
   virtual void send_command(const CylinderForces& command_N) = 0;
-  /// SYNC frames for ticks first..last, in order (one bus call where the backend can).
+  /// SYNC frames for ticks first..last, in order.
   virtual void send_syncs(std::uint32_t first_tick, std::uint32_t last_tick) = 0;
   virtual void send_status(const ControllerStatusReport& status) = 0;
+  /// Sends every queued frame (nothing when none is queued: no bus call).
+  virtual void flush() = 0;
 };
 
 }  // namespace hal::io

@@ -39,13 +39,16 @@ class PlantIo {
   /// Drains every frame received since the last call, non-blocking.
   virtual void drain(PlantInputs& out) = 0;
   /// Blocks until a frame has arrived or `deadline_ns` has passed (lockstep); true if one did.
-  virtual bool wait_for_input(std::int64_t deadline_ns) = 0;
+  /// `now_ns` is the loop clock as the caller last read it: the wait is measured from it, so
+  /// that a wait reads no clock (a system call on some targets).
+  virtual bool wait_for_input(std::int64_t deadline_ns, std::int64_t now_ns) = 0;
   /// Queues the sensor frames of subinterval `subinterval`; they go out at the next flush().
   /// All frames of one subinterval carry the same alive counter, subinterval mod 16, so that
   /// the receiver can tell which readings belong together (docs/PROTOCOL.md).
   virtual void send_sensors(const SensorReading& sensors, std::uint64_t subinterval) = 0;
   /// Puts every queued frame on the bus (one bus call where the backend can).
   virtual void flush() = 0;
+  /// Queues the status frame behind the frames queued before it; it goes out at the next flush().
   virtual void send_status(const PlantStatusReport& status) = 0;
 };
 

@@ -112,11 +112,13 @@ void ControllerLink::drain() {
 }
 
 hal::io::SensorSetStatus ControllerLink::read_next_sensor_set(hal::io::SensorSnapshot& out, std::int64_t deadline_ns,
-                                                              std::uint64_t subinterval) {
+                                                              std::int64_t now_ns, std::uint64_t subinterval) {
   using hal::io::SensorSetStatus;
+  flush();  // the SYNCs this wait is for may still be queued
   const auto wanted = static_cast<std::uint8_t>(subinterval & protocol::kE2eCounterMask);
   SensorSetStatus status = SensorSetStatus::timeout;
   can::CanFrame frame;
+  bool waited = false;
   for (;;) {
     if (next_frame(frame)) {
       if (!in_blocks(kControllerListensTo, frame.id)) {
@@ -138,7 +140,10 @@ hal::io::SensorSetStatus ControllerLink::read_next_sensor_set(hal::io::SensorSna
       }
       continue;
     }
-    const std::int64_t remaining = deadline_ns - clock_.now_ns();
+    // The first wait is measured from the caller's clock reading; only a second one reads the
+    // clock again (frames of the set arriving in pieces).
+    const std::int64_t remaining = deadline_ns - (waited ? clock_.now_ns() : now_ns);
+    waited = true;
     if (remaining <= 0) break;
     const can::WaitStatus w = bus_.wait_readable(remaining);
     if (w == can::WaitStatus::timeout) continue;         // one last look, then the deadline ends it
@@ -152,6 +157,7 @@ hal::io::SensorSetStatus ControllerLink::read_next_sensor_set(hal::io::SensorSna
 }
 
 void ControllerLink::read_sensors(hal::io::SensorSnapshot& out) {
+  flush();
   drain();
   hand_over(out);
 }
@@ -174,22 +180,19 @@ void ControllerLink::hand_over(hal::io::SensorSnapshot& out) {
 }
 
 void ControllerLink::send_command(const io::CylinderForces& command_N) {
-  send_message(bus_, to_message(command_N), command_counter_, sends_);
+  outgoing_.push(bus_, to_message(command_N), command_counter_, sends_);
 }
 
 void ControllerLink::send_syncs(std::uint32_t first_tick, std::uint32_t last_tick) {
-  constexpr std::size_t kMaxBurst = 32;
-  std::array<can::CanFrame, kMaxBurst> frames{};
-  std::size_t ready = 0;
-  for (std::uint32_t tick = first_tick; tick <= last_tick && ready < kMaxBurst; ++tick) {
+  for (std::uint32_t tick = first_tick; tick <= last_tick; ++tick) {
     protocol::Sync msg;
     msg.tick = tick;
-    if (pack_frame(msg, sync_counter_, frames[ready], sends_)) ++ready;
+    outgoing_.push(bus_, msg, sync_counter_, sends_);
+    if (tick == last_tick) break;  // last_tick may be the largest tick: no wrap-around
   }
-  const std::size_t sent = bus_.send_many(std::span<const can::CanFrame>(frames.data(), ready));
-  sends_.sent += sent;
-  sends_.bus_refused += ready - sent;
 }
+
+void ControllerLink::flush() { outgoing_.flush(bus_, sends_); }
 
 void ControllerLink::send_status(const hal::io::ControllerStatusReport& status) {
   protocol::ControllerStatus msg;
@@ -198,7 +201,7 @@ void ControllerLink::send_status(const hal::io::ControllerStatusReport& status) 
   msg.rejected_frames = saturate_u16(status.rejected_frames);
   msg.lost_frames = saturate_u16(status.lost_frames);
   msg.cycle_overruns = saturate_u8(status.cycle_overruns);
-  send_message(bus_, msg, status_counter_, sends_);
+  outgoing_.push(bus_, msg, status_counter_, sends_);
 }
 
 }  // namespace hal::link

@@ -9,6 +9,7 @@
 /// alive counter shows were lost.
 /// Send path: pack with the next alive counter; a frame whose values the DBC cannot carry
 /// (saturated or invalid) is not sent and is counted (docs/PROTOCOL.md, encode policy).
+/// Packed frames are queued and go out together at flush() (or before a lockstep wait).
 /// No allocation after construction.
 #include <cstdint>
 
@@ -16,6 +17,7 @@
 #include "hal/io/controller_io.hpp"
 #include "hal/io/loop_clock.hpp"
 #include "hal/link/frame_packing.hpp"
+#include "hal/link/frame_send_queue.hpp"
 #include "hal/link/receive_verdict.hpp"
 #include "hal/protocol/excavator_messages.hpp"
 #include "hal/protocol/message_receiver.hpp"
@@ -28,10 +30,11 @@ class ControllerLink final : public hal::io::ControllerIo {
 
   void read_sensors(hal::io::SensorSnapshot& out) override;
   hal::io::SensorSetStatus read_next_sensor_set(hal::io::SensorSnapshot& out, std::int64_t deadline_ns,
-                                                std::uint64_t subinterval) override;
+                                                std::int64_t now_ns, std::uint64_t subinterval) override;
   void send_command(const io::CylinderForces& command_N) override;
   void send_syncs(std::uint32_t first_tick, std::uint32_t last_tick) override;
   void send_status(const hal::io::ControllerStatusReport& status) override;
+  void flush() override;
 
   const RejectionCounters& rejections() const { return rejections_; }
   const SendCounters& sends() const { return sends_; }
@@ -66,6 +69,7 @@ class ControllerLink final : public hal::io::ControllerIo {
 
   RejectionCounters rejections_;
   SendCounters sends_;
+  FrameSendQueue outgoing_;
   std::uint8_t command_counter_ = 0;
   std::uint8_t sync_counter_ = 0;
   std::uint8_t status_counter_ = 0;

@@ -33,18 +33,6 @@ bool pack_frame(const Message& msg, std::uint8_t& counter, can::CanFrame& frame,
   return true;
 }
 
-/// Packs and sends one frame (see pack_frame), counting the outcome.
-template <typename Message>
-void send_message(can::CanBus& bus, const Message& msg, std::uint8_t& counter, SendCounters& counters) {
-  can::CanFrame frame;
-  if (!pack_frame(msg, counter, frame, counters)) return;
-  if (bus.send(frame) == can::SendStatus::ok) {
-    ++counters.sent;
-  } else {
-    ++counters.bus_refused;
-  }
-}
-
 /// The three sensor messages of one subinterval.
 struct SensorMessages {
   protocol::EncoderBoomArm boom_arm;

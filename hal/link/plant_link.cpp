@@ -72,9 +72,9 @@ void PlantLink::drain(hal::io::PlantInputs& out) {
   out.lost_frames = rejections_.lost;
 }
 
-bool PlantLink::wait_for_input(std::int64_t deadline_ns) {
-  for (;;) {
-    const std::int64_t remaining = deadline_ns - clock_.now_ns();
+bool PlantLink::wait_for_input(std::int64_t deadline_ns, std::int64_t now_ns) {
+  for (bool first = true;; first = false) {
+    const std::int64_t remaining = deadline_ns - (first ? now_ns : clock_.now_ns());
     if (remaining <= 0) return false;
     const can::WaitStatus w = bus_.wait_readable(remaining);
     if (w == can::WaitStatus::readable) return true;
@@ -85,36 +85,29 @@ bool PlantLink::wait_for_input(std::int64_t deadline_ns) {
 
 void PlantLink::send_sensors(const hal::io::SensorReading& sensors, std::uint64_t subinterval) {
   const SensorMessages m = to_messages(sensors);
-  if (queued_ + 3 > kQueueFrames) flush();
   // One counter for the three frames of a subinterval: each message's counter still steps
   // by one per frame, and the receiver assembles a set from frames with equal counters.
-  // Boom/arm last; queued, so that one bus call (one system call on SocketCAN) sends a flush.
+  // Boom/arm last. A set is never split by an early flush: the receiver may act on it whole.
+  if (outgoing_.size() + 3 > FrameSendQueue::kCapacity) flush();
   const auto counter = static_cast<std::uint8_t>(subinterval % protocol::kE2eCounterModulo);
   std::uint8_t c = counter;
-  if (pack_frame(m.bucket, c, queue_[queued_], sends_)) ++queued_;
+  outgoing_.push(bus_, m.bucket, c, sends_);
   c = counter;
-  if (pack_frame(m.force, c, queue_[queued_], sends_)) ++queued_;
+  outgoing_.push(bus_, m.force, c, sends_);
   c = counter;
-  if (pack_frame(m.boom_arm, c, queue_[queued_], sends_)) ++queued_;
+  outgoing_.push(bus_, m.boom_arm, c, sends_);
 }
 
-void PlantLink::flush() {
-  if (queued_ == 0) return;
-  const std::size_t sent = bus_.send_many(std::span<const can::CanFrame>(queue_.data(), queued_));
-  sends_.sent += sent;
-  sends_.bus_refused += queued_ - sent;
-  queued_ = 0;
-}
+void PlantLink::flush() { outgoing_.flush(bus_, sends_); }
 
 void PlantLink::send_status(const hal::io::PlantStatusReport& status) {
-  flush();  // keeps the order: sensors queued before this status go out before it
   protocol::PlantStatus msg;
   msg.plant_state = static_cast<protocol::PlantState>(status.state);
   msg.fault_code = static_cast<protocol::FaultCode>(status.fault);
   msg.rejected_frames = saturate_u16(status.rejected_frames);
   msg.lost_frames = saturate_u16(status.lost_frames);
   msg.cycle_overruns = saturate_u8(status.cycle_overruns);
-  send_message(bus_, msg, status_counter_, sends_);
+  outgoing_.push(bus_, msg, status_counter_, sends_);
 }
 
 }  // namespace hal::link

@@ -9,6 +9,7 @@
 #include "hal/io/loop_clock.hpp"
 #include "hal/io/plant_io.hpp"
 #include "hal/link/frame_packing.hpp"
+#include "hal/link/frame_send_queue.hpp"
 #include "hal/link/receive_verdict.hpp"
 #include "hal/protocol/excavator_messages.hpp"
 #include "hal/protocol/message_receiver.hpp"
@@ -20,7 +21,7 @@ class PlantLink final : public hal::io::PlantIo {
   PlantLink(can::CanBus& bus, hal::io::LoopClock& clock);
 
   void drain(hal::io::PlantInputs& out) override;
-  bool wait_for_input(std::int64_t deadline_ns) override;
+  bool wait_for_input(std::int64_t deadline_ns, std::int64_t now_ns) override;
   void send_sensors(const hal::io::SensorReading& sensors, std::uint64_t subinterval) override;
   void send_status(const hal::io::PlantStatusReport& status) override;
   void flush() override;
@@ -41,11 +42,9 @@ class PlantLink final : public hal::io::PlantIo {
   RejectionCounters rejections_;
   SendCounters sends_;
   std::uint8_t status_counter_ = 0;
-  /// Sensor frames queued since the last flush(): a lockstep burst of SYNCs is answered with
-  /// one bus call. Full → flushed early, never dropped.
-  static constexpr std::size_t kQueueFrames = 48;
-  std::array<can::CanFrame, kQueueFrames> queue_{};
-  std::size_t queued_ = 0;
+  /// Sensor and status frames queued since the last flush(): a lockstep burst of SYNCs is
+  /// answered with one bus call.
+  FrameSendQueue outgoing_;
 };
 
 }  // namespace hal::link

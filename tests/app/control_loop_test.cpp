@@ -254,12 +254,15 @@ TEST_F(ControlLoopTest, LockstepSendsSyncBeforeEachWaitAndEachCommandBeforeTheNe
   }
   EXPECT_EQ(command_ticks().back(), 2190U);
 
-  // Statistics: the round trip of sample 0 is one set (0.1 ms); every later one is the ten
-  // sets of its burst (1 ms). No schedule, hence no overrun and no deadline miss.
+  // Statistics: the wall time of each sample period after the first, from one sample's
+  // clock read to the next: the ten sets of its burst, 0.1 ms each (the fake computes in no
+  // time), so 219 periods of 1 ms. The compute time is read on every 16th sample: 0, 16, …,
+  // 208, 14 of 220. No schedule, hence no overrun and no deadline miss.
   EXPECT_EQ(stats_.ticks, kDigTicks);
-  EXPECT_EQ(stats_.wakeup_latency_us.count(), 220U);
+  EXPECT_EQ(stats_.wakeup_latency_us.count(), 219U);
+  EXPECT_EQ(stats_.wakeup_latency_us.percentile(0.01), 1000.0);
   EXPECT_EQ(stats_.wakeup_latency_us.max_us(), 1000.0);
-  EXPECT_EQ(stats_.compute_us.count(), 220U);
+  EXPECT_EQ(stats_.compute_us.count(), 14U);
   EXPECT_EQ(stats_.subinterval_overruns, 0U);
   EXPECT_EQ(stats_.sample_deadline_misses, 0U);
   EXPECT_EQ(clock_.peek_ns(), kT0 + static_cast<std::int64_t>(kDigTicks) * 100 * kUs);

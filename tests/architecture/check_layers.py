@@ -53,6 +53,7 @@ LAYER_RULES = {
 GENERATED_HEADERS = {
     "hal/protocol/excavator_messages.hpp": "hal/protocol",  # from hal/excavator.dbc
     "tests/hal_protocol/codec_features_messages.hpp": "tests",  # from codec_features.dbc
+    "tests/fuzz/codec_features_messages.hpp": "tests",  # the same, as tests/fuzz includes it
 }
 
 SOURCE_FOLDERS = ("hal", "firmware", "plant_sim", "tools", "tests")

@@ -42,6 +42,8 @@ if(NOT cross_suite_args)
 endif()
 
 set(bus_programs excavator-sim excavator-controller excavator-plant)
+string(JOIN " " bus_programs_words ${bus_programs})  # for the `sh -c` command lines below
+cmake_path(SET VCAN_SANDBOX NORMALIZE "${CMAKE_CURRENT_SOURCE_DIR}/../../tools/vcan-sandbox")
 
 foreach(preset IN LISTS EXCAVATOR_CROSS_TEST_PRESETS)
   if(preset STREQUAL "aarch64")
@@ -69,7 +71,7 @@ foreach(preset IN LISTS EXCAVATOR_CROSS_TEST_PRESETS)
   if(EXCAVATOR_CROSS_TEST_SUITE)
     set(build_targets "")
   else()
-    set(build_targets --target ${bus_programs})
+    set(build_targets "--target ${bus_programs_words}")
   endif()
   # `-B` replaces the preset's binaryDir, so the test never touches build-${preset}/.
   add_test(NAME cross_${preset}_build
@@ -104,6 +106,33 @@ foreach(preset IN LISTS EXCAVATOR_CROSS_TEST_PRESETS)
       RUN_SERIAL TRUE
       FIXTURES_REQUIRED cross_${preset}_programs)
   endif()
+
+  # The ARM controller in the loop: its lockstep dig over vcan0 (tools/vcan-sandbox) under
+  # qemu-user against the host's plant equals the host controller's bit for bit (bus.log per
+  # CAN identifier, summary.json, trajectory.csv); and its footprint (docs/PERFORMANCE.md).
+  # Labels cross and hil: they boot the sandbox, hence RUN_SERIAL like the HIL tests.
+  # aarch64 only for the dig: armhf rounds differently (cross_determinism.py) and is not
+  # expected to be bit-identical.
+  if(preset STREQUAL "aarch64")
+    add_test(NAME cross_${preset}_lockstep_dig_over_bus
+      COMMAND "${VCAN_SANDBOX}" --timeout 900 --
+              /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/cross_hil_dig.py"
+              --host-bin "$<TARGET_FILE_DIR:excavator-controller>" --cross-bin "${sub_build}/bin" --arch ${preset}
+              --work "${CMAKE_CURRENT_BINARY_DIR}/hil-${preset}")
+    set_tests_properties(cross_${preset}_lockstep_dig_over_bus PROPERTIES
+      LABELS "cross;hil" RUN_SERIAL TRUE TIMEOUT 1200
+      FIXTURES_REQUIRED cross_${preset}_programs)
+  endif()
+  # Goals: at most 1 MiB of text; the stack limit is far above the measured ~34 kB, so that it
+  # fails only on a real change (a large array on the stack), not on noise.
+  add_test(NAME cross_${preset}_controller_footprint
+    COMMAND "${VCAN_SANDBOX}" --timeout 900 --
+            /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/footprint.py"
+            --host-bin "$<TARGET_FILE_DIR:excavator-controller>" --cross "${preset}=${sub_build}/bin"
+            --work "${CMAKE_CURRENT_BINARY_DIR}/footprint-${preset}" --max-text-bytes 1048576 --max-stack-bytes 262144)
+  set_tests_properties(cross_${preset}_controller_footprint PROPERTIES
+    LABELS "cross;hil" RUN_SERIAL TRUE TIMEOUT 1200
+    FIXTURES_REQUIRED cross_${preset}_programs)
 endforeach()
 
 # The fully static aarch64 programs (preset aarch64-static) under qemu-aarch64-static without
@@ -113,7 +142,7 @@ endforeach()
 if(EXCAVATOR_CROSS_TEST_STATIC AND EXCAVATOR_CROSS_CXX_aarch64 AND EXCAVATOR_CROSS_QEMU_aarch64)
   set(static_build "${CMAKE_BINARY_DIR}/cross-aarch64-static")
   add_test(NAME cross_aarch64_static_build
-    COMMAND sh -c "\"$0\" --preset aarch64-static -B \"$1\" && \"$0\" --build \"$1\" -j ${EXCAVATOR_CROSS_TEST_JOBS} --target ${bus_programs}"
+    COMMAND sh -c "\"$0\" --preset aarch64-static -B \"$1\" && \"$0\" --build \"$1\" -j ${EXCAVATOR_CROSS_TEST_JOBS} --target ${bus_programs_words}"
             "${CMAKE_COMMAND}" "${static_build}"
     WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
   set_tests_properties(cross_aarch64_static_build PROPERTIES

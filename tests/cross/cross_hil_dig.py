@@ -12,7 +12,9 @@ Compared:
   bus.log       per CAN identifier, the sequence of payloads, E2E CRC and alive counter
                 included (timestamps and the interleaving of different identifiers depend on
                 the machine's speed; the payloads must not: even the status frames are sent per
-                tick in lockstep, firmware/app/dig_controller_app.cpp and plant_sim/plant_node.cpp)
+                tick in lockstep, firmware/app/dig_controller_app.cpp and
+                plant_sim/plant_node.cpp). The plant's start-up status frame is left out: the
+                bus recorder starts at the same moment and catches it or not.
   summary.json  ||e_i||2/N, the largest errors, the soil volume, the forces: equal as numbers;
                 trajectory.csv byte for byte
   machine       summary.json's controller_machine: the host's uname machine vs the ARM one
@@ -36,6 +38,7 @@ CROSS_BIN_DIR = os.path.join(ROOT, "tools", "hil", "cross-controller-bin")
 # uname(2)'s machine for a process of each architecture (qemu-user reports the guest's).
 MACHINE = {"aarch64": "aarch64", "armhf": "armv7l"}
 SYNC_ID = "080"
+PLANT_STATUS_ID = "711"
 ATTEMPTS = 3
 SUMMARY_NUMBERS = ("error_norm_over_n_rad", "max_abs_error_rad", "max_tip_error_m", "soil_volume_m3",
                    "max_abs_cylinder_force_N")
@@ -56,11 +59,18 @@ def dig(bin_dir, out, scenario):
 
 
 def payload_streams(bus_log):
+    """Payloads per identifier, in order; without the plant's start-up status frame (its first
+    PlantStatus, alive counter 0 and state boot, sent when it starts: a race with the bus
+    recorder, which starts at the same moment and may or may not catch it; nothing of it
+    depends on the controller)."""
     streams = collections.defaultdict(list)
     with open(bus_log) as f:
         for line in f:
             identifier, _, data = line.split()[2].partition("#")
             streams[identifier].append(data)
+    plant_status = streams.get(PLANT_STATUS_ID, [])
+    if plant_status and plant_status[0][2:4] == "00":  # byte 1: counter (bits 8-11), state (12-15)
+        del plant_status[0]
     return streams
 
 

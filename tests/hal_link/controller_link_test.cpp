@@ -105,6 +105,7 @@ TEST(ControllerLink, CommandsSyncsAndStatusReachThePlant) {
   // Quantisation at 16 N: 1000.3 N → 62.52 → 63 → 1008 N; 8 N → 0.5 → 1 (half away from zero)
   // → 16 N; −7.9 N → −0.49 → 0 N.
   nodes.controller.send_command({1000.3, 8.0, -7.9});
+  nodes.controller.flush();
   hal::io::PlantInputs in;
   nodes.plant.drain(in);
   ASSERT_TRUE(in.command_received);
@@ -115,8 +116,10 @@ TEST(ControllerLink, CommandsSyncsAndStatusReachThePlant) {
   // The fifth command after that one carries counter 5: docs/PROTOCOL.md's worked example,
   // boom 100 000 N, arm −50 000 N, bucket 1600 N, is 100#58A58661793E1900.
   for (int i = 0; i < 4; ++i) nodes.controller.send_command({0.0, 0.0, 0.0});
+  nodes.controller.flush();
   static_cast<void>(nodes.recorded());
   nodes.controller.send_command({100000.0, -50000.0, 1600.0});
+  nodes.controller.flush();
   const std::vector<can::CanFrame> frames = nodes.recorded();
   ASSERT_EQ(frames.size(), 1U);
   EXPECT_EQ(frames[0].id, 0x100);
@@ -130,6 +133,7 @@ TEST(ControllerLink, CommandsSyncsAndStatusReachThePlant) {
 
   // A burst of SYNCs in one call, in order.
   nodes.controller.send_syncs(1, 10);
+  nodes.controller.flush();
   nodes.plant.drain(in);
   EXPECT_FALSE(in.command_received);
   EXPECT_EQ(in.syncs_received, 10);
@@ -138,6 +142,7 @@ TEST(ControllerLink, CommandsSyncsAndStatusReachThePlant) {
 
   // The controller's status, kept between drains.
   nodes.controller.send_status({hal::io::ControllerState::safe_hold, FaultCode::sensor_timeout, 3, 2, 1});
+  nodes.controller.flush();
   nodes.plant.drain(in);
   EXPECT_TRUE(in.controller_status_seen);
   EXPECT_EQ(in.controller_state, hal::io::ControllerState::safe_hold);
@@ -149,6 +154,7 @@ TEST(ControllerLink, CommandsSyncsAndStatusReachThePlant) {
 
   // The plant's status reaches the controller, and persists too.
   nodes.plant.send_status({PlantState::locked, FaultCode::command_timeout, 0, 0, 0});
+  nodes.plant.flush();
   SensorSnapshot s;
   nodes.controller.read_sensors(s);
   EXPECT_TRUE(s.plant_status_seen);
@@ -161,6 +167,7 @@ TEST(ControllerLink, ACommandTheDbcCannotCarryIsNotSentAndIsCounted) {
   // ±1 MN are the DBC's limits for the set-points (docs/PROTOCOL.md, encode policy).
   LinkedNodes nodes;
   nodes.controller.send_command({1.2e6, 0.0, 0.0});
+  nodes.controller.flush();
   EXPECT_TRUE(nodes.recorded().empty());
   EXPECT_EQ(nodes.controller.sends().unencodable, 1U);
   EXPECT_EQ(nodes.controller.sends().sent, 0U);
@@ -176,7 +183,8 @@ TEST(ControllerLink, ReportsBusOffWhileTheCanControllerIsOff) {
   nodes.controller_end.inject_error_frame(bus_off);
   nodes.controller.read_sensors(s);
   EXPECT_TRUE(s.bus_off);
-  EXPECT_EQ(nodes.controller.read_next_sensor_set(s, nodes.clock.peek_ns() - 1, 0), SensorSetStatus::timeout);
+  EXPECT_EQ(nodes.controller.read_next_sensor_set(s, nodes.clock.peek_ns() - 1, nodes.clock.peek_ns(), 0),
+            SensorSetStatus::timeout);
   EXPECT_TRUE(s.bus_off) << "in lockstep too";
 }
 
@@ -342,7 +350,8 @@ TEST(ControllerLink, ReadNextSensorSetTakesTheWantedSetAndLeavesLaterOnesQueued)
   const std::int64_t deadline = nodes.clock.peek_ns() + 5 * kMs;
   for (std::uint64_t k = 0; k < 3; ++k) {
     SensorSnapshot s;
-    ASSERT_EQ(nodes.controller.read_next_sensor_set(s, deadline, k), SensorSetStatus::complete) << "set " << k;
+    ASSERT_EQ(nodes.controller.read_next_sensor_set(s, deadline, nodes.clock.peek_ns(), k), SensorSetStatus::complete)
+        << "set " << k;
     EXPECT_TRUE(s.complete);
     EXPECT_EQ(s.reading.source_tick, static_cast<std::int64_t>(k));
     EXPECT_NEAR(s.reading.theta_rad(0), 0.1 + 0.001 * static_cast<double>(k), 1e-12);
@@ -356,18 +365,18 @@ TEST(ControllerLink, ReadNextSensorSetReportsASetWithARejectedFrameAsSkipped) {
   const std::int64_t deadline = nodes.clock.peek_ns() + 5 * kMs;
   plant_sends(nodes, 0);
   plant_sends(nodes, 1);
-  ASSERT_EQ(nodes.controller.read_next_sensor_set(s, deadline, 0), SensorSetStatus::complete);
-  ASSERT_EQ(nodes.controller.read_next_sensor_set(s, deadline, 1), SensorSetStatus::complete);
+  ASSERT_EQ(nodes.controller.read_next_sensor_set(s, deadline, nodes.clock.peek_ns(), 0), SensorSetStatus::complete);
+  ASSERT_EQ(nodes.controller.read_next_sensor_set(s, deadline, nodes.clock.peek_ns(), 1), SensorSetStatus::complete);
   // Set 2's first frame (the bucket encoder) is corrupted on the wire; set 3 follows.
   nodes.plant_bus.corrupt_next_sent(0, 0x01U);
   plant_sends(nodes, 2);
   plant_sends(nodes, 3);
-  EXPECT_EQ(nodes.controller.read_next_sensor_set(s, deadline, 2), SensorSetStatus::skipped);
+  EXPECT_EQ(nodes.controller.read_next_sensor_set(s, deadline, nodes.clock.peek_ns(), 2), SensorSetStatus::skipped);
   EXPECT_FALSE(s.complete);
   EXPECT_EQ(s.last_rejection, FaultCode::bad_crc);
   EXPECT_EQ(s.reading.source_tick, 1) << "the values stay those of set 1";
   // The frame of 3 that showed set 2 incomplete stays staged: set 3 completes.
-  EXPECT_EQ(nodes.controller.read_next_sensor_set(s, deadline, 3), SensorSetStatus::complete);
+  EXPECT_EQ(nodes.controller.read_next_sensor_set(s, deadline, nodes.clock.peek_ns(), 3), SensorSetStatus::complete);
   EXPECT_EQ(s.reading.source_tick, 3);
   EXPECT_NEAR(s.reading.theta_rad(0), 0.103, 1e-12);
   EXPECT_EQ(nodes.controller.rejections().bad_crc, 1U);
@@ -379,19 +388,19 @@ TEST(ControllerLink, ReadNextSensorSetIsNotMisledByAStaleReplay) {
   const std::int64_t deadline = nodes.clock.peek_ns() + 5 * kMs;
   plant_sends(nodes, 0);
   plant_sends(nodes, 1);
-  ASSERT_EQ(nodes.controller.read_next_sensor_set(s, deadline, 0), SensorSetStatus::complete);
+  ASSERT_EQ(nodes.controller.read_next_sensor_set(s, deadline, nodes.clock.peek_ns(), 0), SensorSetStatus::complete);
   std::vector<can::CanFrame> wire = nodes.recorded();
   const can::CanFrame* boom_of_1 = nullptr;
   for (const can::CanFrame& f : wire) {
     if (f.id == 0x181 && (f.data[1] & 0x0FU) == 1U) boom_of_1 = &f;
   }
   ASSERT_NE(boom_of_1, nullptr);
-  ASSERT_EQ(nodes.controller.read_next_sensor_set(s, deadline, 1), SensorSetStatus::complete);
+  ASSERT_EQ(nodes.controller.read_next_sensor_set(s, deadline, nodes.clock.peek_ns(), 1), SensorSetStatus::complete);
   // While set 2 is awaited, a replay of set 1's boom frame arrives first: rejected (stale
   // counter), and no sign that set 2 is incomplete.
   nodes.inject(*boom_of_1);
   plant_sends(nodes, 2);
-  EXPECT_EQ(nodes.controller.read_next_sensor_set(s, deadline, 2), SensorSetStatus::complete);
+  EXPECT_EQ(nodes.controller.read_next_sensor_set(s, deadline, nodes.clock.peek_ns(), 2), SensorSetStatus::complete);
   EXPECT_EQ(s.reading.source_tick, 2);
   EXPECT_EQ(nodes.controller.rejections().bad_counter, 1U);
 }
@@ -400,7 +409,8 @@ TEST(ControllerLink, ReadNextSensorSetEndsAtItsDeadline) {
   LinkedNodes nodes;
   SensorSnapshot s;
   // A deadline already passed: one look at the queue, then timeout.
-  EXPECT_EQ(nodes.controller.read_next_sensor_set(s, nodes.clock.peek_ns() - 1, 0), SensorSetStatus::timeout);
+  EXPECT_EQ(nodes.controller.read_next_sensor_set(s, nodes.clock.peek_ns() - 1, nodes.clock.peek_ns(), 0),
+            SensorSetStatus::timeout);
   EXPECT_FALSE(s.complete);
 
   // Two of set 0's three frames arrive, then nothing. The link waits on the bus until the loop
@@ -411,7 +421,7 @@ TEST(ControllerLink, ReadNextSensorSetEndsAtItsDeadline) {
   nodes.inject(packed(bucket, 0));
   nodes.inject(packed(force, 0));
   const std::int64_t deadline = nodes.clock.peek_ns() + 3 * kMs;
-  EXPECT_EQ(nodes.controller.read_next_sensor_set(s, deadline, 0), SensorSetStatus::timeout);
+  EXPECT_EQ(nodes.controller.read_next_sensor_set(s, deadline, nodes.clock.peek_ns(), 0), SensorSetStatus::timeout);
   EXPECT_FALSE(s.complete);
   EXPECT_FALSE(s.ever_complete);
   EXPECT_GE(nodes.clock.peek_ns(), deadline);
@@ -420,9 +430,66 @@ TEST(ControllerLink, ReadNextSensorSetEndsAtItsDeadline) {
   // A complete set of another subinterval does not end the wait for the wanted one.
   plant_sends(nodes, 1);
   const std::int64_t later = nodes.clock.peek_ns() + 3 * kMs;
-  EXPECT_EQ(nodes.controller.read_next_sensor_set(s, later, 7), SensorSetStatus::timeout);
+  EXPECT_EQ(nodes.controller.read_next_sensor_set(s, later, nodes.clock.peek_ns(), 7), SensorSetStatus::timeout);
   EXPECT_FALSE(s.complete) << "set 1 is not the wanted set 7";
   EXPECT_GE(nodes.clock.peek_ns(), later);
+}
+
+}  // namespace
+}  // namespace hal::link::testing
+
+namespace hal::link::testing {
+namespace {
+
+/// A CanBus that only counts: how many bus calls, and which frames in each.
+class CallCountingBus final : public can::CanBus {
+ public:
+  can::SendStatus send(const can::CanFrame& frame) noexcept override {
+    calls.push_back({frame.id});
+    return can::SendStatus::ok;
+  }
+  std::size_t send_many(std::span<const can::CanFrame> frames) noexcept override {
+    std::vector<std::uint32_t> ids;
+    for (const can::CanFrame& f : frames) ids.push_back(f.id);
+    calls.push_back(ids);
+    return frames.size();
+  }
+  can::ReceiveStatus receive(can::CanFrame& /*frame*/) noexcept override { return can::ReceiveStatus::empty; }
+  can::BusHealth health() const noexcept override { return {}; }
+
+  std::vector<std::vector<std::uint32_t>> calls;
+};
+
+TEST(ControllerLink, ASamplesCommandStatusAndSyncBurstGoOutInOneBusCallInOrder) {
+  CallCountingBus bus;
+  excavator::test_support::FakeLoopClock clock(kLinkClockStart_ns);
+  ControllerLink link(bus, clock);
+  link.send_command({0.0, 0.0, 0.0});
+  link.send_status({hal::io::ControllerState::dig, FaultCode::none, 0, 0, 0});
+  link.send_syncs(11, 20);
+  EXPECT_TRUE(bus.calls.empty()) << "queued, not sent";
+  hal::io::SensorSnapshot s;
+  // The lockstep wait flushes first: what it waits for needs the SYNCs on the bus.
+  EXPECT_EQ(link.read_next_sensor_set(s, clock.peek_ns(), clock.peek_ns(), 11), hal::io::SensorSetStatus::timeout);
+  ASSERT_EQ(bus.calls.size(), 1U) << "one bus call (one sendmmsg on SocketCAN)";
+  std::vector<std::uint32_t> expected = {0x100, 0x710};
+  for (int k = 0; k < 10; ++k) expected.push_back(0x080);
+  EXPECT_EQ(bus.calls[0], expected) << "command, status, then the SYNCs in tick order";
+  link.flush();
+  EXPECT_EQ(bus.calls.size(), 1U) << "an empty queue makes no bus call";
+  EXPECT_EQ(link.sends().sent, 12U);
+}
+
+TEST(ControllerLink, AFullSendQueueGoesOutEarlyAndNothingIsDropped) {
+  CallCountingBus bus;
+  excavator::test_support::FakeLoopClock clock(kLinkClockStart_ns);
+  ControllerLink link(bus, clock);
+  link.send_syncs(1, 60);  // more than the queue holds (FrameSendQueue::kCapacity, 48)
+  link.flush();
+  ASSERT_EQ(bus.calls.size(), 2U);
+  EXPECT_EQ(bus.calls[0].size(), FrameSendQueue::kCapacity);
+  EXPECT_EQ(bus.calls[0].size() + bus.calls[1].size(), 60U);
+  EXPECT_EQ(link.sends().sent, 60U);
 }
 
 }  // namespace

@@ -106,9 +106,12 @@ TEST(PlantLink, SyncsLostOnTheWayAreCountedFromCounterGaps) {
   LinkedNodes nodes;
   PlantInputs in;
   nodes.controller.send_syncs(1, 2);
+  nodes.controller.flush();
   nodes.controller_bus.drop_next_sent(2);
   nodes.controller.send_syncs(3, 4);  // lost on the wire
+  nodes.controller.flush();
   nodes.controller.send_syncs(5, 6);
+  nodes.controller.flush();
   nodes.plant.drain(in);
   EXPECT_EQ(in.syncs_received, 4);
   EXPECT_EQ(in.last_sync_tick, 6U);
@@ -129,7 +132,7 @@ TEST(PlantLink, AFullSensorQueueIsFlushedEarlyAndNothingIsDropped) {
   EXPECT_EQ(nodes.plant.sends().sent, 51U);
   for (std::uint64_t k = 0; k <= 16; ++k) {
     hal::io::SensorSnapshot s;
-    ASSERT_EQ(nodes.controller.read_next_sensor_set(s, nodes.clock.peek_ns() + kMs, k),
+    ASSERT_EQ(nodes.controller.read_next_sensor_set(s, nodes.clock.peek_ns() + kMs, nodes.clock.peek_ns(), k),
               hal::io::SensorSetStatus::complete)
         << "set " << k;
     EXPECT_EQ(s.reading.source_tick, static_cast<std::int64_t>(k));
@@ -140,6 +143,8 @@ TEST(PlantLink, StatusGoesOutAfterTheSensorsQueuedBeforeIt) {
   LinkedNodes nodes;
   nodes.plant.send_sensors(valid_reading(), 0);
   nodes.plant.send_status({hal::io::PlantState::running, FaultCode::none, 0, 0, 0});
+  EXPECT_TRUE(nodes.recorded().empty()) << "the status is queued too";
+  nodes.plant.flush();
   const std::vector<can::CanFrame> frames = nodes.recorded();
   ASSERT_EQ(frames.size(), 4U);
   EXPECT_EQ(frames[0].id, 0x182);
@@ -151,17 +156,19 @@ TEST(PlantLink, StatusGoesOutAfterTheSensorsQueuedBeforeIt) {
 TEST(PlantLink, WaitForInputReturnsOnAFrameOrAtItsDeadline) {
   LinkedNodes nodes;
   nodes.controller.send_syncs(0, 0);
-  EXPECT_TRUE(nodes.plant.wait_for_input(nodes.clock.peek_ns() + 5 * kMs)) << "a frame is waiting";
+  nodes.controller.flush();
+  EXPECT_TRUE(nodes.plant.wait_for_input(nodes.clock.peek_ns() + 5 * kMs, nodes.clock.peek_ns()))
+      << "a frame is waiting";
   PlantInputs in;
   nodes.plant.drain(in);
   EXPECT_EQ(in.syncs_received, 1);
 
-  EXPECT_FALSE(nodes.plant.wait_for_input(nodes.clock.peek_ns() - 1)) << "deadline passed";
+  EXPECT_FALSE(nodes.plant.wait_for_input(nodes.clock.peek_ns() - 1, nodes.clock.peek_ns())) << "deadline passed";
   // Nothing comes: the bus is waited on for what remains until the deadline (in real time:
   // the virtual bus waits on a condition variable), then false.
   const std::int64_t deadline = nodes.clock.peek_ns() + 3 * kMs;
   const auto started = std::chrono::steady_clock::now();
-  EXPECT_FALSE(nodes.plant.wait_for_input(deadline));
+  EXPECT_FALSE(nodes.plant.wait_for_input(deadline, nodes.clock.peek_ns()));
   EXPECT_GE(std::chrono::steady_clock::now() - started, std::chrono::milliseconds(3));
 }
 

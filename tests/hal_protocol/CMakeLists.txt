@@ -13,6 +13,10 @@ add_custom_command(
   DEPENDS "${features_dbc}" "${EXCAVATOR_DBC_CODEGEN}"
   COMMENT "Generating the codec of tests/hal_protocol/codec_features.dbc"
   VERBATIM)
+# For the other users of that codec (tests/fuzz): the target that makes it, and where it is.
+add_custom_target(hal_protocol_features_codec DEPENDS "${features_header}")
+set(EXCAVATOR_FEATURES_CODEC_DIR "${CMAKE_CURRENT_BINARY_DIR}/generated" CACHE INTERNAL
+    "Folder of the generated codec of tests/hal_protocol/codec_features.dbc")
 
 # The independent DBC reader and the bit-by-bit reference packer.
 add_library(hal_protocol_test_support STATIC dbc_reader.cpp reference_codec.cpp)

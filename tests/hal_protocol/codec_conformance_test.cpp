@@ -418,7 +418,7 @@ TYPED_TEST_P(CodecConformance, CounterAndCrcAreWhereTheDbcSaysAndUnusedBitsAreZe
     EXPECT_EQ(get_raw(frame, *this->message_->signal("E2eCrc")),
               reference_e2e_crc(Message::kE2eDataId, packed.payload()));
     for (const unsigned bit : unused) {
-      EXPECT_EQ((frame[bit / 8U] >> (bit % 8U)) & 1U, 0U) << "unused bit " << bit;
+      EXPECT_EQ((static_cast<unsigned>(frame[bit / 8U]) >> (bit % 8U)) & 1U, 0U) << "unused bit " << bit;
     }
     const hal::protocol::E2eStatus status = receiver.check(packed.payload(), counter);
     EXPECT_EQ(status, counter == 0U ? hal::protocol::E2eStatus::initial : hal::protocol::E2eStatus::ok);

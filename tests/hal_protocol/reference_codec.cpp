@@ -63,7 +63,7 @@ std::int64_t get_raw(const Frame& frame, const DbcSignal& signal) {
   std::uint64_t bits = 0;
   for (std::size_t k = 0; k < positions.size(); ++k) {
     const unsigned position = positions[k];
-    if (((frame[position / 8U] >> (position % 8U)) & 1U) != 0U) {
+    if (((static_cast<unsigned>(frame[position / 8U]) >> (position % 8U)) & 1U) != 0U) {
       bits |= std::uint64_t{1} << k;
     }
   }

@@ -27,8 +27,10 @@ PYTHON = sys.executable
 
 
 def run(*args: object) -> subprocess.CompletedProcess[str]:
+    # The timeout turns a hang (a number the generator once expanded digit by digit) into a
+    # failure instead of a stuck suite.
     return subprocess.run([PYTHON, str(CODEGEN), *map(str, args)], capture_output=True,
-                          text=True, check=False)
+                          text=True, check=False, timeout=60)
 
 
 class Refusals(unittest.TestCase):
@@ -68,6 +70,16 @@ class Refusals(unittest.TestCase):
         return (f"{header}\n"
                 ' SG_ E2eCrc : 0|8@1+ (1,0) [0|255] "" CONTROLLER\n'
                 ' SG_ E2eCounter : 8|4@1+ (1,0) [0|15] "" CONTROLLER')
+
+    def mutated_all(self, *replacements: tuple[str, str]) -> Path:
+        """The project DBC with several statements replaced (each `old` occurring once)."""
+        text = self.good
+        for old, new in replacements:
+            self.assertEqual(text.count(old), 1, f"test setup: {old!r} must occur exactly once")
+            text = text.replace(old, new)
+        path = Path(self.tmp.name) / "bad.dbc"
+        path.write_text(text, encoding="utf-8")
+        return path
 
     def assert_refused(self, where: tuple[Path, int], fragment: str, header: bool = True) -> None:
         path, line = where
@@ -227,6 +239,89 @@ class Refusals(unittest.TestCase):
     def test_value_outside_the_limits(self) -> None:
         self.assert_refused(self.mutated('2 "locked" ;', '2 "locked" 3 "exploded" ;'),
                             "VAL_ value 3 outside [min|max]")
+
+    # -- malformed input: each of these once ended in a Python traceback (exit 1), a hang, or a
+    # header that did not compile; now each is refused with its line.
+    def test_cycle_time_defined_as_a_string(self) -> None:
+        path = self.mutated_all(('BA_DEF_ BO_  "GenMsgCycleTime" INT 0 65535;', 'BA_DEF_ BO_  "GenMsgCycleTime" STRING ;'),
+                                ('BA_DEF_DEF_  "GenMsgCycleTime" 0;', 'BA_DEF_DEF_  "GenMsgCycleTime" "0";'),
+                                ('BA_ "GenMsgCycleTime" BO_ 256 10;', 'BA_ "GenMsgCycleTime" BO_ 256 "ten";'))
+        self.assert_refused((path, self.line_of(path, 'BA_DEF_ BO_  "GenMsgCycleTime"')),
+                            "attribute GenMsgCycleTime must be defined as INT or HEX, not STRING")
+
+    def test_string_where_an_attribute_needs_a_number(self) -> None:
+        self.assert_refused(self.mutated('BA_ "GenMsgCycleTime" BO_ 256 10;', 'BA_ "GenMsgCycleTime" BO_ 256 "ten";'),
+                            "expected a number, got 'ten'")
+
+    def test_data_id_defined_as_words(self) -> None:
+        path = self.mutated_all(('BA_DEF_ BO_  "E2EDataID" INT 0 65535;', 'BA_DEF_ BO_  "E2EDataID" ENUM "low","high";'),
+                                ('BA_DEF_DEF_  "E2EDataID" 0;', 'BA_DEF_DEF_  "E2EDataID" "low";'))
+        self.assert_refused((path, self.line_of(path, 'BA_DEF_ BO_  "E2EDataID"')),
+                            "attribute E2EDataID must be defined as INT or HEX, not ENUM")
+
+    def test_protocol_version_that_is_a_word(self) -> None:
+        path = self.mutated_all(('BA_DEF_  "ProtocolMajorVersion" INT 1 15;', 'BA_DEF_  "ProtocolMajorVersion" STRING ;'),
+                                ('BA_DEF_DEF_  "ProtocolMajorVersion" 1;', 'BA_DEF_DEF_  "ProtocolMajorVersion" "one";'),
+                                ('BA_ "ProtocolMajorVersion" 1;', 'BA_ "ProtocolMajorVersion" "one";'))
+        self.assert_refused((path, self.line_of(path, 'BA_DEF_  "ProtocolMajorVersion"')),
+                            "attribute ProtocolMajorVersion must be defined as INT or HEX, not STRING")
+
+    def test_bytes_that_are_not_utf8(self) -> None:
+        path, line = self.mutated("Classical CAN, 11-bit identifiers", "Classical CAN, 11-bit identifiers")
+        path.write_bytes(path.read_bytes().replace(b"Classical CAN", b"Classical \xffCAN"))
+        self.assert_refused((path, line), "not UTF-8 (byte 0xff)")
+
+    def test_scale_with_a_huge_exponent(self) -> None:
+        self.assert_refused(self.mutated(
+            ' SG_ ForceNormal : 29|17@1- (10,0) [-600000|600000] "N" CONTROLLER',
+            ' SG_ ForceNormal : 29|17@1- (1e99999999,0) [-600000|600000] "N" CONTROLLER'),
+            "number '1e99999999' is out of range")
+
+    def test_dlc_with_a_huge_exponent(self) -> None:
+        self.assert_refused(self.mutated("BO_ 256 CylinderCommand: 8 CONTROLLER",
+                                         "BO_ 256 CylinderCommand: 1e99999999 CONTROLLER"),
+                            "number '1e99999999' is out of range")
+
+    def test_identifier_with_a_huge_exponent(self) -> None:
+        self.assert_refused(self.mutated("BO_ 256 CylinderCommand: 8 CONTROLLER",
+                                         "BO_ 1e99999999 CylinderCommand: 8 CONTROLLER"),
+                            "number '1e99999999' is out of range")
+
+    def test_value_table_on_a_signal_named_like_a_keyword(self) -> None:
+        path = self.mutated_all((' SG_ CycleOverruns : 56|8@1+ (1,0) [0|255] "" PLANT',
+                                 ' SG_ union : 56|8@1+ (1,0) [0|255] "" PLANT'),
+                                ("CM_ SG_ 1808 CycleOverruns", "CM_ SG_ 1808 union"))
+        path.write_text(path.read_text(encoding="utf-8") + 'VAL_ 1808 union 0 "none" ;\n', encoding="utf-8")
+        self.assert_refused((path, self.line_of(path, "VAL_ 1808 union")), "union is a C++ keyword")
+
+    def test_value_table_on_a_signal_named_like_a_standard_type(self) -> None:
+        path = self.mutated_all((' SG_ CycleOverruns : 56|8@1+ (1,0) [0|255] "" PLANT',
+                                 ' SG_ size_t : 56|8@1+ (1,0) [0|255] "" PLANT'),
+                                ("CM_ SG_ 1808 CycleOverruns", "CM_ SG_ 1808 size_t"))
+        path.write_text(path.read_text(encoding="utf-8") + 'VAL_ 1808 size_t 0 "none" ;\n', encoding="utf-8")
+        self.assert_refused((path, self.line_of(path, "VAL_ 1808 size_t")),
+                            "size_t is a name of the C++ standard library")
+
+    def test_two_signals_that_become_one_member(self) -> None:
+        path = self.mutated_all((" SG_ ArmForceSetpoint : 29", " SG_ Boom_ForceSetpoint : 29"),
+                                ("CM_ SG_ 256 ArmForceSetpoint", "CM_ SG_ 256 Boom_ForceSetpoint"))
+        self.assert_refused((path, self.line_of(path, " SG_ Boom_ForceSetpoint")),
+                            "becomes the C++ member boom_force_setpoint_N, like CylinderCommand.BoomForceSetpoint")
+
+    def test_comment_ending_in_a_backslash(self) -> None:
+        # A generated "/// ...\" line would continue the comment onto the next line.
+        self.assert_refused(self.mutated('CM_ BO_ 386 "Bucket joint encoder', 'CM_ BO_ 386 "Bucket joint\\\\ encoder'),
+                            "EncoderBucket: the CM_ comment has a word ending in a backslash")
+
+    def test_zero_baudrate_outside_its_definition(self) -> None:
+        path, line = self.mutated('BA_ "Baudrate" 1000000;', 'BA_ "Baudrate" 0;')
+        self.assert_refused((path, line), "Baudrate = 0 outside its BA_DEF_ range 10000..1000000")
+
+    def test_zero_baudrate_without_a_range(self) -> None:
+        path = self.mutated_all(('BA_DEF_  "Baudrate" INT 10000 1000000;', 'BA_DEF_  "Baudrate" INT 0 0;'),
+                                ('BA_ "Baudrate" 1000000;', 'BA_ "Baudrate" 0;'))
+        self.assert_refused((path, self.line_of(path, 'BA_DEF_  "Baudrate"')),
+                            "Baudrate must be a positive number of bit/s, got 0")
 
     # -- syntax
     def test_unknown_keyword(self) -> None:

@@ -329,5 +329,89 @@ class WireBits(unittest.TestCase):
         self.assertAlmostEqual(row["jitter_s"], 0.001, places=12)
 
 
+def run_two(a_text: str, b_text: str, *options: str) -> subprocess.CompletedProcess[str]:
+    paths = []
+    try:
+        for text in (a_text, b_text):
+            with tempfile.NamedTemporaryFile("w", suffix=".log", delete=False) as log:
+                log.write(text)
+            paths.append(log.name)
+        return subprocess.run([TRACE, "diff", *paths, *options], capture_output=True, text=True, check=False)
+    finally:
+        for path in paths:
+            os.unlink(path)
+
+
+def boom_arm(counter: int, theta2_raw: int, time: str) -> str:
+    """An EncoderBoomArm frame (0x181, data ID 0x1181, hal/excavator.dbc): counter in bits
+    8-11, Theta2 at bit 12 (18 bits, 1e-5 rad), Theta3 at bit 30 (raw 1000: -2.85 rad), CRC
+    computed here."""
+    value = (counter & 0xF) << 8 | theta2_raw << 12 | 1000 << 30
+    return with_crc(0x181, 0x1181, value.to_bytes(6, "little"), time)
+
+
+class Diff(unittest.TestCase):
+    # Two runs: the same streams, interleaved and stamped differently.
+    A = "\n".join([COMMAND, boom_arm(1, 25000, "1700000000.001000"), boom_arm(2, 25100, "1700000000.002000")]) + "\n"
+    B = "\n".join([boom_arm(1, 25000, "1800000000.000500"), COMMAND.replace("1700000000.000000", "1800000000.000900"),
+                   boom_arm(2, 25100, "1800000000.001500")]) + "\n"
+
+    def test_equal_streams_are_equal_whatever_the_interleaving_and_the_times(self) -> None:
+        result = run_two(self.A, self.B)
+        self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
+        self.assertIn("equal: 3 frames in 2 streams", result.stdout)
+
+    def test_first_difference_is_decoded_signal_by_signal_with_both_times(self) -> None:
+        changed = self.B.replace(boom_arm(2, 25100, "1800000000.001500"), boom_arm(2, 25101, "1800000000.001500"))
+        result = run_two(self.A, changed)
+        self.assertEqual(result.returncode, 1, result.stdout + result.stderr)
+        out = result.stdout
+        self.assertIn("different: 1 of 2 streams", out)
+        self.assertIn("first difference: 0x181 EncoderBoomArm, frame 2 of the stream (2 in A, 2 in B)", out)
+        self.assertRegex(out, r"A \S+\.log:3 at 1700000000\.002000 s")
+        self.assertRegex(out, r"B \S+\.log:3 at 1800000000\.001500 s")
+        rows = {line[2:].split()[0]: line for line in out.splitlines() if line[:2] in ("* ", "  ") and line[2:].strip()}
+        self.assertTrue(rows["Theta2"].startswith("* "), out)
+        self.assertEqual(rows["Theta2"][2:].split(), ["Theta2", "0.25100", "rad", "0.25101", "rad"])
+        self.assertTrue(rows["Theta3"].startswith("  "), "an equal signal is not marked")
+        self.assertTrue(rows["crc"].startswith("* "), "the CRC changes with the value")
+
+    def test_a_missing_frame_ends_one_stream_early(self) -> None:
+        shorter = "\n".join(self.B.splitlines()[:2]) + "\n"
+        result = run_two(self.A, shorter)
+        self.assertEqual(result.returncode, 1)
+        self.assertIn("0x181: from frame 2 (A has 2, B 1)", result.stdout)
+        self.assertIn("(the stream has ended)", result.stdout)
+
+    def test_bad_input_is_exit_2_and_names_the_line(self) -> None:
+        result = run_two(self.A, "garbage\n")
+        self.assertEqual(result.returncode, 2)
+        self.assertRegex(result.stderr, r"\.log:1: column 1: ")
+        alone = subprocess.run([TRACE, "diff", "a.log"], capture_output=True, text=True, check=False)
+        self.assertEqual(alone.returncode, 2)
+        self.assertIn("diff needs two logs", alone.stderr)
+
+
+class Cut(unittest.TestCase):
+    LOG = "".join(f"(1700000000.{k * 1000:06d}) vcan0 7FF#{k:02X}\n" for k in range(10))
+
+    def test_keeps_the_window_after_the_first_frame_inclusive(self) -> None:
+        result = run(self.LOG, "cut", "--from", "0.002", "--to", "0.004")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertEqual(result.stdout, "".join(self.LOG.splitlines(keepends=True)[2:5]))
+
+    def test_writes_out_and_checks_its_options(self) -> None:
+        with tempfile.TemporaryDirectory() as work:
+            out = os.path.join(work, "cut.log")
+            result = run(self.LOG, "cut", "--from", "0.008", "--out", out)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            with open(out) as f:
+                self.assertEqual(f.read(), "".join(self.LOG.splitlines(keepends=True)[8:]))
+        for options in (["--from", "2", "--to", "1"], ["--from", "-1"], ["--to", "x"]):
+            result = run(self.LOG, "cut", *options)
+            self.assertEqual(result.returncode, 2, f"{options}: {result.stderr}")
+        self.assertEqual(run(self.LOG, "decode", "--from", "1").returncode, 2, "--from is cut's")
+
+
 if __name__ == "__main__":
     unittest.main(verbosity=2)

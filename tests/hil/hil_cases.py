@@ -16,6 +16,7 @@ import csv
 import io
 import json
 import os
+import platform
 import shutil
 import socket
 import struct
@@ -32,8 +33,9 @@ with open(os.path.join(ROOT, "tools", "common", "paper_reference.toml"), "rb") a
 SUMMARY_KEYS = ["scenario", "samples", "sample_period_s", "subinterval_s", "reduced_model",
                 "error_norm_over_n_rad", "paper_error_norm_over_n_rad", "max_abs_error_rad",
                 "max_tip_error_m", "soil_volume_m3", "max_abs_cylinder_force_N",
-                "heap_allocations_in_loop", "loop"]
-LOOP_KEYS = ["ticks", "wakeup_latency_us", "compute_us", "subinterval_overruns", "sample_deadline_misses"]
+                "heap_allocations_in_loop", "loop", "controller_machine"]
+LOOP_KEYS = ["ticks", "wakeup_latency_us", "compute_us", "subinterval_overruns", "sample_deadline_misses", "wall_s",
+             "realtime_factor"]
 IFACE = os.environ.get("VCAN_SANDBOX_IFACE", "vcan0")
 
 
@@ -72,10 +74,18 @@ def load(path):
 
 
 def check_summary(summary, scenario):
-    check(list(summary) == SUMMARY_KEYS, "summary.json has excavator-sim's keys plus 'loop', in order")
+    check(list(summary) == SUMMARY_KEYS, "summary.json has excavator-sim's keys plus 'loop' and "
+                                         "'controller_machine', in order")
+    check(summary["controller_machine"] == platform.machine(),
+          f"controller_machine is this machine's ({summary['controller_machine']!r})")
     check(list(summary["loop"]) == LOOP_KEYS, "the loop object has exactly the documented keys (docs/RUNTIME.md)")
     for key in ("wakeup_latency_us", "compute_us"):
         check(list(summary["loop"][key]) == ["p50", "p99", "max"], f"loop.{key} has p50, p99, max")
+    loop = summary["loop"]
+    machine_s = loop["ticks"] * summary["subinterval_s"]
+    check(loop["wall_s"] > 0 and abs(loop["realtime_factor"] - machine_s / loop["wall_s"]) <= 1e-6 * loop["realtime_factor"],
+          f"loop.realtime_factor {loop['realtime_factor']:.3f} = ticks x subinterval / wall_s "
+          f"({machine_s:.3f} s / {loop['wall_s']:.3f} s)")
     errors = summary["error_norm_over_n_rad"]
     for i, (e, p) in enumerate(zip(errors, PAPER[scenario])):
         check(e <= p, f"theta{i + 2}: ||e||2/N = {e:.4e} rad <= paper {p:.4e}")
@@ -119,7 +129,25 @@ def check_bus_log(args, out, mode):
           "every frame on the bus has its E2E CRC and its DBC length (excavator-trace stats)")
     gaps = {key: row["counter_gaps"] for key, row in by_id.items() if row["counter_gaps"]}
     print(f"  note: alive-counter gaps on the bus: {gaps or 'none'}")
+    if mode == "lockstep":
+        check_machine_time(frames, by_id)
     return frames
+
+
+def check_machine_time(frames, by_id):
+    """A lockstep log is stamped with the machine's time (excavator-bus-recorder --time
+    machine): SYNC(k) at t0 + k ms, each sensor set after its SYNC, and the DBC's periods."""
+    stamps_us = [int(f["t_s"].replace(".", "")) for f in frames]
+    syncs = [(stamp, f) for stamp, f in zip(stamps_us, frames) if f["id_hex"] == "0x080"]
+    first = next(i for i, (_, f) in enumerate(syncs) if f["data_hex"][4:12] != "00000000")  # SYNC(1)
+    t1 = syncs[first][0]
+    off = [(stamp - t1, k) for k, (stamp, _) in enumerate(syncs[first:], 1) if stamp - t1 != (k - 1) * 1000]
+    check(not off, f"SYNC(k) at t0 + k x 1 ms for all {len(syncs) - first} SYNCs after the first"
+                   + (f" (first off: {off[0]})" if off else ""))
+    for key, period in (("0x080", 0.001), ("0x181", 0.001), ("0x182", 0.001), ("0x183", 0.001), ("0x100", 0.01)):
+        mean = by_id[key]["mean_period_s"]
+        check(abs(mean - period) <= 0.02 * period, f"{key}: mean period {mean * 1e3:.4f} ms is the DBC's "
+                                                   f"{period * 1e3:g} ms (machine time)")
 
 
 def case_lockstep(args, scenario):

@@ -60,7 +60,7 @@ std::string at(const JointVector& theta) {
 PlaneVector direct_tip_position_m(const ExcavatorParameters& p, const JointVector& theta) {
   const double phi2 = theta(0);
   const double phi3 = phi2 + theta(1);
-  const double phi4 = theta.sum();
+  const double phi4 = (theta(0) + theta(1)) + theta(2);  // in this order: θ.sum() is not on armhf
   const PlaneVector wrist(p.swing_offset_a1_m + p.boom.length_m * std::cos(phi2) + p.arm.length_m * std::cos(phi3),
                           p.boom.length_m * std::sin(phi2) + p.arm.length_m * std::sin(phi3));
   return wrist + p.bucket.length_m * PlaneVector(std::cos(phi4), std::sin(phi4));
@@ -189,9 +189,11 @@ TEST(ConfigurationTrig, LinkAnglesAreTheKinematicSumsAndTheirDirectSinesAndCosin
   for (const State& s : states()) {
     const JointVector& t = s.theta_rad;
     const LinkAngleTrig link = link_angle_trig(t);
-    const JointVector phi(t(0), t(0) + t(1), t(0) + t(1) + t(2));
+    // Added in sequence, ((θ2 + θ3) + θ4), as the model always has: Eigen's θ.sum() adds in this
+    // order where it vectorises (x86-64, aarch64) but not with its scalar reduction (armhf).
+    const JointVector phi(t(0), t(0) + t(1), (t(0) + t(1)) + t(2));
     ASSERT_TRUE(same_bits(phi, link.angle_rad)) << at(t);
-    ASSERT_TRUE(same_bits(t.sum(), link.angle_rad(2))) << at(t) << " (bucket_angle_rad is θ.sum())";
+    ASSERT_TRUE(same_bits(phi(2), bucket_angle_rad(t))) << at(t) << " (bucket_angle_rad adds in the same order)";
     for (int i = 0; i < kJoints; ++i) {
       ASSERT_TRUE(same_bits(std::cos(phi(i)), link.cos(i))) << at(t) << ", cos φ" << i;
       ASSERT_TRUE(same_bits(std::sin(phi(i)), link.sin(i))) << at(t) << ", sin φ" << i;

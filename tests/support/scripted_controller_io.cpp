@@ -78,7 +78,7 @@ void ScriptedControllerIo::read_sensors(SensorSnapshot& out) {
 }
 
 SensorSetStatus ScriptedControllerIo::read_next_sensor_set(SensorSnapshot& out, std::int64_t deadline_ns,
-                                                           std::uint64_t subinterval) {
+                                                           std::int64_t /*now_ns*/, std::uint64_t subinterval) {
   const std::int64_t start_ns = clock_.peek_ns();
   trace_.add(PortCall::read_sensor_set, start_ns, subinterval);
   SetAnswer answer{SensorSetStatus::complete, default_traffic_};

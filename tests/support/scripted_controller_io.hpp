@@ -94,10 +94,12 @@ class ScriptedControllerIo final : public hal::io::ControllerIo {
 
   void read_sensors(hal::io::SensorSnapshot& out) override;
   hal::io::SensorSetStatus read_next_sensor_set(hal::io::SensorSnapshot& out, std::int64_t deadline_ns,
-                                                std::uint64_t subinterval) override;
+                                                std::int64_t now_ns, std::uint64_t subinterval) override;
   void send_command(const hal::io::CylinderForces& command_N) override;
   void send_syncs(std::uint32_t first_tick, std::uint32_t last_tick) override;
   void send_status(const hal::io::ControllerStatusReport& status) override;
+  /// Counted only: the fake records every frame when it is sent, as if flushed at once.
+  void flush() override { ++flushes_; }
 
   // --- the script (real time: by read index) -------------------------------------------------
   void set_default_traffic(const SensorTraffic& traffic) { default_traffic_ = traffic; }
@@ -126,6 +128,7 @@ class ScriptedControllerIo final : public hal::io::ControllerIo {
   /// read_sensors() calls, and the clock at each.
   const std::vector<std::int64_t>& read_times() const { return read_times_; }
   std::uint64_t reads() const { return reads_; }
+  std::uint64_t flushes() const { return flushes_; }
   /// Waits for a set no SYNC had asked for.
   std::uint64_t unrequested_set_waits() const { return unrequested_set_waits_; }
   /// True if some SYNC sent so far covers `tick`.
@@ -148,6 +151,7 @@ class ScriptedControllerIo final : public hal::io::ControllerIo {
   std::uint64_t realtime_reads_ = 0;
   std::uint64_t set_calls_ = 0;
   std::uint64_t unrequested_set_waits_ = 0;
+  std::uint64_t flushes_ = 0;
   std::vector<CommandRecord> commands_;
   std::vector<SyncRecord> syncs_;
   std::vector<StatusRecord> statuses_;

@@ -43,7 +43,9 @@ void ScriptedPlantIo::drain(hal::io::PlantInputs& out) {
   if (stop_ != nullptr && drains_ >= stop_after_drains_) *stop_ = 1;
 }
 
-bool ScriptedPlantIo::wait_for_input(std::int64_t deadline_ns) {
+bool ScriptedPlantIo::wait_for_input(std::int64_t caller_deadline_ns, std::int64_t now_ns) {
+  // As the link does: the wait is measured from the caller's reading of the clock.
+  const std::int64_t deadline_ns = clock_.peek_ns() + (caller_deadline_ns - now_ns);
   trace_.add(PortCall::plant_wait_for_input, clock_.peek_ns(), static_cast<std::uint64_t>(deadline_ns));
   ++waits_;
   const auto scripted = by_drain_.find(drains_);

@@ -3,9 +3,10 @@
 /// sends is recorded.
 ///
 /// drain() call n hands over the traffic scripted for drain n (default: nothing). In lockstep
-/// the plant first calls wait_for_input(deadline): it returns true when drain n has scripted
-/// traffic (after input_latency_ns on the fake clock), and otherwise moves the clock to the
-/// deadline and returns false, as a silent bus would. The controller's status persists from
+/// the plant first calls wait_for_input(deadline, now): it returns true when drain n has
+/// scripted traffic (after input_latency_ns on the fake clock), and otherwise moves the clock
+/// on by deadline − now (the wait is measured from the caller's reading, as in the link) and
+/// returns false, as a silent bus would. The controller's status persists from
 /// drain to drain and the rejection counters add up, as in hal/link/plant_link.
 ///
 /// Test code: allocates as it records.
@@ -58,7 +59,7 @@ class ScriptedPlantIo final : public hal::io::PlantIo {
   ScriptedPlantIo(FakeLoopClock& clock, PortTrace& trace) : clock_(clock), trace_(trace) {}
 
   void drain(hal::io::PlantInputs& out) override;
-  bool wait_for_input(std::int64_t deadline_ns) override;
+  bool wait_for_input(std::int64_t deadline_ns, std::int64_t now_ns) override;
   void send_sensors(const hal::io::SensorReading& sensors, std::uint64_t subinterval) override;
   void flush() override;
   void send_status(const hal::io::PlantStatusReport& status) override;

@@ -13,7 +13,7 @@ set_tests_properties(tools_plot PROPERTIES
 add_test(NAME tools_excavator_sim_cli
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_excavator_sim_cli.py)
 set_tests_properties(tools_excavator_sim_cli PROPERTIES
-  ENVIRONMENT "EXCAVATOR_SIM=$<TARGET_FILE:excavator-sim>"
+  ENVIRONMENT "EXCAVATOR_SIM=$<TARGET_FILE:excavator-sim>;EXCAVATOR_PLANT=$<TARGET_FILE:excavator-plant>"
   LABELS "tools"
   TIMEOUT 600)
 
@@ -21,5 +21,23 @@ add_test(NAME tools_excavator_gains_cli
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_excavator_gains_cli.py)
 set_tests_properties(tools_excavator_gains_cli PROPERTIES
   ENVIRONMENT "EXCAVATOR_GAINS=$<TARGET_FILE:excavator-gains>"
+  LABELS "tools"
+  TIMEOUT 120)
+
+# excavator-hil-report on damaged run folders: malformed logs (file, line, column; exit 4) and
+# a --mode or --scenario the run did not have (exit 2), against a well-formed folder.
+add_test(NAME tools_excavator_hil_report_cli
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_excavator_hil_report_cli.py)
+set_tests_properties(tools_excavator_hil_report_cli PROPERTIES
+  ENVIRONMENT "EXCAVATOR_HIL_REPORT=$<TARGET_FILE:excavator-hil-report>"
+  LABELS "tools"
+  TIMEOUT 120)
+
+# tools/bench's options and errors (each checked before anything is built), and its table from
+# fake benchmark programs with known times: medians, ratios, "n/a" for what a baseline lacks.
+add_test(NAME tools_bench_cli
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_bench_cli.py)
+set_tests_properties(tools_bench_cli PROPERTIES
+  ENVIRONMENT "EXCAVATOR_BENCH_TOOL=${CMAKE_SOURCE_DIR}/tools/bench"
   LABELS "tools"
   TIMEOUT 120)

@@ -118,6 +118,24 @@ class InvalidInput(GainsTestCase):
             with self.subTest(settling=value):
                 self.assert_rejected("--settling-time", value, mentions=("settling",))
 
+    def test_vanishing_settling_time_is_refused_instead_of_printing_inf(self):
+        # 1e-300 s once gave wn = 6.8e301 and Kp = inf with exit 0; controller.settling_time_s
+        # accepts [0.001, 1000] s and so does the program.
+        for value in ("1e-300", "0.0009", "1000.5", "1e300"):
+            with self.subTest(settling=value):
+                result = self.assert_rejected("--settling-time", value, "--json", mentions=("--settling-time",))
+                self.assertNotIn("inf", result.stdout)
+
+    def test_settling_time_range_ends_give_finite_gains(self):
+        for value in ("0.001", "1000"):
+            with self.subTest(settling=value):
+                result = run_gains("--settling-time", value, "--json")
+                self.assert_exit(result, 0)
+                d = json.loads(result.stdout)
+                self.assertTrue(all(math.isfinite(d[k]) for k in ("kp_1_s2", "kv_1_s")))
+                _, wn, _, _ = textbook_gains(0.10, float(value))
+                self.assertAlmostEqual(d["natural_frequency_rad_s"], wn, delta=1e-9 * wn)
+
     def test_non_numbers_are_refused_naming_the_option(self):
         for option, value in (("--overshoot", "abc"), ("--overshoot", "nan"), ("--settling-time", "inf"),
                               ("--settling-time", "0.1s"), ("--overshoot", "")):

@@ -20,6 +20,7 @@ import tomllib
 import unittest
 
 SIM = os.environ.get("EXCAVATOR_SIM")
+PLANT = os.environ.get("EXCAVATOR_PLANT")  # the same loader in the bus program (optional)
 
 # The keys of summary.json and the columns of trajectory.csv, exactly, in order: the output
 # format that users' scripts and tools/plot rely on.
@@ -54,8 +55,8 @@ OUTPUT_ERROR = 4       # output not written
 TABLE_NOT_MET = 1      # --check and the table is not met
 
 
-def run_sim(*args):
-    return subprocess.run([SIM, *args], capture_output=True, text=True, timeout=120)
+def run_sim(*args, timeout=120):
+    return subprocess.run([SIM, *args], capture_output=True, text=True, errors="replace", timeout=timeout)
 
 
 class SimTestCase(unittest.TestCase):
@@ -68,14 +69,26 @@ class SimTestCase(unittest.TestCase):
 
     def write_config(self, text, name="user.toml"):
         path = os.path.join(self.tmp, name)
-        with open(path, "w", encoding="utf-8") as f:
-            f.write(text)
+        with open(path, "wb") as f:
+            f.write(text if isinstance(text, bytes) else text.encode("utf-8"))
         return path
 
     def assert_exit(self, result, code):
         self.assertEqual(result.returncode, code,
                          f"exit {result.returncode}, expected {code}\nstdout: {result.stdout}\n"
                          f"stderr: {result.stderr}")
+
+    def assert_rejected(self, toml_text, *expected_in_message):
+        path = self.write_config(toml_text)
+        out = os.path.join(self.tmp, "never-written")
+        result = run_sim("--config", path, "--out", out)
+        self.assert_exit(result, USAGE_ERROR)
+        self.assertIn(path, result.stderr, "the message names the file")
+        for text in expected_in_message:
+            self.assertIn(text, result.stderr)
+        self.assertFalse(os.path.exists(out), "a rejected configuration must not leave output behind")
+        self.assertEqual(result.stdout, "")
+        return result.stderr
 
     def run_out(self, *args):
         out = os.path.join(self.tmp, "run")
@@ -140,18 +153,6 @@ class Options(SimTestCase):
 class BadConfiguration(SimTestCase):
     """A bad file or value: exit 2, a message naming the file and the key, and no output."""
 
-    def assert_rejected(self, toml_text, *expected_in_message):
-        path = self.write_config(toml_text)
-        out = os.path.join(self.tmp, "never-written")
-        result = run_sim("--config", path, "--out", out)
-        self.assert_exit(result, USAGE_ERROR)
-        self.assertIn(path, result.stderr, "the message names the file")
-        for text in expected_in_message:
-            self.assertIn(text, result.stderr)
-        self.assertFalse(os.path.exists(out), "a rejected configuration must not leave output behind")
-        self.assertEqual(result.stdout, "")
-        return result.stderr
-
     def test_malformed_toml_names_the_line(self):
         message = self.assert_rejected("# a comment\n[timing]\nsample_period_s = = 0.01\n")
         self.assertRegex(message, r"user\.toml:3:\d+:", "file:line:column of the error")
@@ -205,6 +206,13 @@ class BadConfiguration(SimTestCase):
     def test_unknown_choice_lists_the_allowed_ones(self):
         self.assert_rejected('[plant]\nactuator = "laggy"\n', "plant.actuator", "ideal", "first_order")
 
+    def test_key_errors_name_the_line_of_the_key(self):
+        self.assert_rejected("# heavier boom\n[model.boom]\n\nmass_kg = -5.0\n", "user.toml:4: key 'model.boom.mass_kg'")
+
+    def test_unknown_key_names_its_line(self):
+        self.assert_rejected("[model.boom]\nmass_kg = 1500.0\nmas_kg = 1500.0\n", "user.toml:3: unknown key")
+
+
     def test_missing_file_exits_2_naming_it(self):
         path = os.path.join(self.tmp, "no-such.toml")
         result = run_sim("--config", path)
@@ -218,6 +226,99 @@ class BadConfiguration(SimTestCase):
         self.assert_exit(result, SETUP_ERROR)
         self.assertIn("reach", result.stderr)
 
+
+class HostileConfiguration(SimTestCase):
+    """Files that once crashed, hung or misled the programs: each is refused with exit 2 and a
+    message naming the file and the line, before the TOML parser or the simulation sees it."""
+
+    def test_non_ascii_character_in_a_key_is_refused_before_parsing(self):
+        # toml++ 3.3 reached an unreachable program point (undefined behaviour) on this.
+        self.assert_rejected("[timing]\nsample\u00e9_period_s = 0.01\n",
+                             "user.toml:2:7: a non-ASCII character outside a comment")
+
+    def test_non_ascii_character_after_a_stray_quote_is_refused(self):
+        # Found by fuzz_config (reduced): a quote right after a value starts no string for
+        # toml++, which reached the same unreachable point on the "é" after it.
+        self.assert_rejected('[timing]\nsample_period_s = 0.01"\u00e9"\n',
+                             "user.toml:2:24: a non-ASCII character outside a comment")
+
+    def test_control_character_is_refused(self):
+        self.assert_rejected('[plant]\nactuator = "ideal\u0000"\n', "user.toml:2:18: a control character (byte 0x00)")
+
+    def test_invalid_utf8_in_a_key_is_refused_naming_line_and_column(self):
+        self.assert_rejected(b"[timing]\nsample\xff_period_s = 0.01\n", "user.toml:2:7: not valid UTF-8 (byte 0xFF)")
+
+    def test_invalid_utf8_in_a_comment_is_refused_too(self):
+        self.assert_rejected(b"# caf\xc3\n[timing]\n", "user.toml:1:6: not valid UTF-8 (byte 0xC3)")
+
+    def test_table_header_of_100000_dotted_keys_is_refused(self):
+        # 200 kB; excavator-sim once died of a stack overflow (SIGSEGV) on it.
+        self.assert_rejected("[" + ".".join(["a"] * 100_000) + "]\n", "user.toml:1:", "more than 16 parts")
+
+    def test_deeply_nested_arrays_are_refused(self):
+        self.assert_rejected("[model]\nviscous_friction_Nms_rad = " + "[" * 5000 + "\n", "user.toml:2:", "brackets")
+
+    def test_file_over_one_mebibyte_is_refused_unread(self):
+        self.assert_rejected("# " + "x" * (1 << 20) + "\n", "bytes; a configuration file is at most 1048576 bytes")
+
+    def test_vanishing_subinterval_is_refused_instead_of_running_forever(self):
+        for value in ("1e-9", "1e-300"):
+            with self.subTest(subinterval_s=value):
+                self.assert_rejected(f"[timing]\nsubinterval_s = {value}\n", "user.toml:2: key 'timing.subinterval_s'")
+
+    def test_check_is_never_met_by_a_run_that_cannot_be_computed(self):
+        # With 1e-300 lround overflowed to 0 subintervals per sample and --check printed "yes".
+        result = run_sim("--check", "--config", self.write_config("[timing]\nsubinterval_s = 1e-300\n"), timeout=30)
+        self.assert_exit(result, USAGE_ERROR)
+        self.assertNotIn("meets the paper's table: yes", result.stdout)
+
+    def test_more_than_1000_subintervals_per_sample_are_refused(self):
+        self.assert_rejected("[timing]\nsample_period_s = 0.1\nsubinterval_s = 0.00005\n",
+                             "key 'timing.sample_period_s' must be a whole multiple, 1 to 1000 times")
+
+    def test_run_of_more_than_a_million_subintervals_is_refused(self):
+        # 0.01 s samples of 1000 subintervals each, held 60 s before the stroke: 6.2 million.
+        self.assert_rejected("[timing]\nsubinterval_s = 0.00001\nhold_before_dig_s = 60.0\n",
+                             "makes a run of 6210000 subintervals; at most 1000000")
+
+    def test_stroke_shorter_than_a_sample_is_refused(self):
+        self.assert_rejected("[trajectory]\nduration_s = 0.001\n", "key 'trajectory.duration_s' must last at least one")
+
+    def test_vanishing_settling_time_is_refused_instead_of_infinite_gains(self):
+        self.assert_rejected("[controller]\nsettling_time_s = 1e-300\n", "user.toml:2: key 'controller.settling_time_s'",
+                             "0.001")
+
+    def test_directory_as_config_is_refused(self):
+        result = run_sim("--config", self.tmp, timeout=30)
+        self.assert_exit(result, USAGE_ERROR)
+        self.assertIn(f"{self.tmp}: not a regular file (a directory)", result.stderr)
+
+    def test_fifo_as_config_is_refused_without_blocking(self):
+        fifo = os.path.join(self.tmp, "config.fifo")
+        os.mkfifo(fifo)
+        result = run_sim("--config", fifo, timeout=30)  # opening it would block until a writer came
+        self.assert_exit(result, USAGE_ERROR)
+        self.assertIn(f"{fifo}: not a regular file (a FIFO)", result.stderr)
+
+    def test_non_ascii_in_comments_is_accepted(self):
+        result = run_sim("--quiet", "--config",
+                         self.write_config("# \u00e9t\u00e9 \u03b8\u2082\n[plant]\nactuator = \"ideal\"  # \u03c4\n"))
+        self.assert_exit(result, 0)
+
+    def test_the_default_file_is_accepted_as_a_user_file(self):
+        # The Debian package installs config/default.toml as /etc/excavator/controller.toml.
+        default = os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, os.pardir, "config", "default.toml")
+        result = run_sim("--quiet", "--config", default)
+        self.assert_exit(result, 0)
+
+    @unittest.skipUnless(PLANT, "EXCAVATOR_PLANT not set")
+    def test_bus_plant_refuses_the_endless_subinterval_before_allocating(self):
+        # excavator-plant sized its log by the subinterval and died in std::bad_alloc.
+        path = self.write_config("[timing]\nsubinterval_s = 1e-9\n")
+        result = subprocess.run([PLANT, "--config", path, "--can", "no-such-can0"], capture_output=True, text=True,
+                                timeout=30)
+        self.assert_exit(result, USAGE_ERROR)
+        self.assertIn("timing.subinterval_s", result.stderr)
 
 class GoodConfiguration(SimTestCase):
     def test_empty_file_is_the_defaults(self):

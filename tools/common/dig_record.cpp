@@ -57,7 +57,8 @@ void summarise_errors(const std::vector<SampleRecord>& rows, DigSummary& summary
 }
 
 bool meets_paper_table(const DigSummary& summary) {
-  if (!summary.paper_error_norm_over_n_rad) return false;
+  // A run without samples has no errors to compare (‖e‖/N of nothing is not zero error).
+  if (!summary.paper_error_norm_over_n_rad || summary.samples == 0) return false;
   for (std::size_t i = 0; i < 3; ++i) {
     if (!(summary.error_norm_over_n_rad[i] <= (*summary.paper_error_norm_over_n_rad)[i])) return false;
   }

@@ -3,7 +3,8 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
-#include <toml++/toml.h>
+
+#include "firmware/config/toml_library.hpp"
 
 namespace excavator::tools {
 

@@ -27,18 +27,36 @@ void write_frames_csv(TraceReader& reader, const IdSelection& ids, std::ostream&
   }
 }
 
+void write_canonical_line(const hal::can::LoggedFrame& frame, const TraceReader& reader, std::ostream& out) {
+  hal::can::CandumpLineBuffer buffer{};
+  // Cannot fail: the reader returns only frames the writer can write, and the buffer fits any.
+  const auto line = hal::can::format_candump_log_line(frame, buffer);
+  if (!line) {
+    throw std::logic_error(reader.source() + ":" + std::to_string(reader.line_number()) +
+                           ": the frame cannot be written back: " + std::string(hal::can::to_string(line.error())));
+  }
+  out << *line;
+}
+
 void write_canonical_log(TraceReader& reader, const IdSelection& ids, std::ostream& out) {
   hal::can::LoggedFrame frame;
-  hal::can::CandumpLineBuffer buffer{};
   while (reader.next(frame)) {
-    if (!ids.selects(frame)) continue;
-    // Cannot fail: the reader returns only frames the writer can write, and the buffer fits any.
-    const auto line = hal::can::format_candump_log_line(frame, buffer);
-    if (!line) {
-      throw std::logic_error(reader.source() + ":" + std::to_string(reader.line_number()) +
-                             ": the frame cannot be written back: " + std::string(hal::can::to_string(line.error())));
+    if (ids.selects(frame)) write_canonical_line(frame, reader, out);
+  }
+}
+
+void write_cut(TraceReader& reader, const IdSelection& ids, const TimeWindow& window, std::ostream& out) {
+  hal::can::LoggedFrame frame;
+  bool have_first = false;
+  std::int64_t first_ns = 0;
+  while (reader.next(frame)) {
+    if (!have_first) {
+      have_first = true;
+      first_ns = frame.timestamp_ns;
     }
-    out << *line;
+    const std::int64_t since_first_ns = frame.timestamp_ns - first_ns;
+    if (since_first_ns < window.from_ns || since_first_ns > window.to_ns) continue;
+    if (ids.selects(frame)) write_canonical_line(frame, reader, out);
   }
 }
 

@@ -3,8 +3,10 @@
 // meaning through the generated codec and hal/protocol's E2E receiver, so a trace reads here
 // exactly as the firmware would have read the bus. Scripts and tests read logs through its
 // `frames` and `stats --json` instead of parsing lines themselves.
+#include <cmath>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -19,6 +21,8 @@ constexpr const char* kUsage = R"(usage: excavator-trace decode LOG [--csv] [--i
        excavator-trace frames LOG [--id IDS]
        excavator-trace stats LOG [--json] [--id IDS]
        excavator-trace log LOG [--id IDS]
+       excavator-trace cut LOG [--from S] [--to S] [--out OUT] [--id IDS]
+       excavator-trace diff A B [--id IDS]
 
 Reads LOG, a CAN bus log in the can-utils candump log format ("(1700000000.000000) vcan0
 100#58A58661793E1900", what candump -l/-L/-x, tools/dig, excavator-bus-recorder and
@@ -63,6 +67,17 @@ stats    per identifier and kind: message, frames, mean period and jitter (stand
          for frames that are no DBC message.
 log      the frames again as candump's canonical log lines (upper-case hex, 3 or 8 identifier
          digits, one space before the name).
+cut      the frames from --from S to --to S seconds after the log's first frame (both
+         inclusive; defaults: the whole log) as canonical log lines, their timestamps kept, to
+         standard output or --out OUT.
+diff     compares logs A and B per message stream: each identifier's (and kind's) sequence of
+         frames, bit for bit (length, data, E2E CRC and alive counter); timestamps and the
+         interleaving of the streams are not compared, since they depend on the host. Prints
+         "equal: ..." (exit 0), or the streams that differ and the first difference in time,
+         with its line and time in both logs and every signal decoded side by side, a '*'
+         marking what differs (exit 1). Two lockstep digs may differ in how often the
+         controller asked for the initial state (SYNC(0) again after each reply timeout, until
+         the plant answers: docs/RUNTIME.md); that shows as a difference of the 0x080 stream.
 
 options:
   --id IDS   only these identifiers: hexadecimal, comma separated (--id 0x181,182); error
@@ -71,8 +86,9 @@ options:
   --help     this text
   --version  the version and the git revision this program was built from
 
-exit codes: 0 done; 2 bad usage, or a malformed line in LOG (the message says
-            "LOG:LINE: column C: reason"); 4 LOG cannot be read.
+exit codes: 0 done (diff: equal); 1 diff: the logs differ; 2 bad usage, or a malformed line
+            in LOG (the message says "LOG:LINE: column C: reason"); 4 LOG cannot be read or
+            OUT cannot be written.
 )";
 
 void require_only(const excavator::program::CommandLine& cli, const std::string& command, const std::string& flag,
@@ -82,32 +98,89 @@ void require_only(const excavator::program::CommandLine& cli, const std::string&
   }
 }
 
+/// A log named on the command line: a file, or standard input for "-".
+class InputLog {
+ public:
+  explicit InputLog(const std::string& path) {
+    if (path != "-") {
+      file_.open(path, std::ios::binary);
+      if (!file_) throw std::runtime_error("cannot read " + path);
+    }
+    reader_.emplace(path == "-" ? std::cin : file_, path == "-" ? "<stdin>" : path);
+  }
+  excavator::trace::TraceReader& reader() { return *reader_; }
+
+ private:
+  std::ifstream file_;
+  std::optional<excavator::trace::TraceReader> reader_;
+};
+
+/// --from / --to of `cut`: seconds ≥ 0 after the first frame, from ≤ to.
+excavator::trace::TimeWindow time_window(const excavator::program::CommandLine& cli) {
+  excavator::trace::TimeWindow window;
+  const auto from_s = cli.number("from");
+  const auto to_s = cli.number("to");
+  constexpr double kLongestS = 9.0e9;  // beyond any log: the int64 nanoseconds stay exact enough
+  if (from_s && !(*from_s >= 0.0 && *from_s <= kLongestS)) {
+    throw excavator::program::UsageError("--from must be seconds after the first frame, 0 or more");
+  }
+  if (to_s && !(*to_s >= 0.0 && *to_s <= kLongestS)) {
+    throw excavator::program::UsageError("--to must be seconds after the first frame, 0 or more");
+  }
+  if (from_s && to_s && *from_s > *to_s) throw excavator::program::UsageError("--from must not be after --to");
+  if (from_s) window.from_ns = static_cast<std::int64_t>(std::llround(*from_s * 1e9));
+  if (to_s) window.to_ns = static_cast<std::int64_t>(std::llround(*to_s * 1e9));
+  return window;
+}
+
+int run_cut(const excavator::program::CommandLine& cli, excavator::trace::TraceReader& reader,
+            const excavator::trace::IdSelection& ids, const excavator::trace::TimeWindow& window) {
+  const auto out_path = cli.value("out");
+  if (!out_path) {
+    excavator::trace::write_cut(reader, ids, window, std::cout);
+    std::cout.flush();
+    if (!std::cout) throw std::runtime_error("cannot write the output");
+    return excavator::program::kExitDone;
+  }
+  std::ofstream out(*out_path, std::ios::binary | std::ios::trunc);
+  if (!out) throw std::runtime_error("cannot write " + *out_path);
+  excavator::trace::write_cut(reader, ids, window, out);
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + *out_path);
+  return excavator::program::kExitDone;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace excavator;
-  const program::ProgramInfo info{"excavator-trace", kUsage, {"id"}, {"csv", "json"}};
+  const program::ProgramInfo info{"excavator-trace", kUsage, {"id", "from", "to", "out"}, {"csv", "json"}};
   std::ios::sync_with_stdio(false);  // large logs: no per-character sync with C stdio
   return program::run_program(info, argc, argv, [&info](const program::CommandLine& cli) {
     const auto& args = cli.positional();
-    if (args.empty()) throw program::UsageError("a command is required: decode, frames, stats or log");
+    if (args.empty()) throw program::UsageError("a command is required: decode, frames, stats, log, cut or diff");
     const std::string& command = args[0];
-    if (command != "decode" && command != "frames" && command != "stats" && command != "log") {
-      throw program::UsageError("unknown command '" + command + "' (decode, frames, stats or log)");
+    if (command != "decode" && command != "frames" && command != "stats" && command != "log" && command != "cut" &&
+        command != "diff") {
+      throw program::UsageError("unknown command '" + command + "' (decode, frames, stats, log, cut or diff)");
     }
-    if (args.size() < 2) throw program::UsageError(command + " needs LOG (a file, or - for standard input)");
-    if (args.size() > 2) throw program::UsageError("unexpected argument '" + args[2] + "'");
+    const std::size_t logs = command == "diff" ? 2 : 1;
+    if (args.size() < 1 + logs) {
+      throw program::UsageError(
+          command + (logs == 2 ? " needs two logs, A and B" : " needs LOG (a file, or - for standard input)"));
+    }
+    if (args.size() > 1 + logs) throw program::UsageError("unexpected argument '" + args[1 + logs] + "'");
     require_only(cli, command, "csv", "decode");
     require_only(cli, command, "json", "stats");
+    for (const char* option : {"from", "to", "out"}) {
+      if (cli.value(option) && command != "cut")
+        throw program::UsageError(std::string("--") + option + " applies to 'cut' only");
+    }
     const trace::IdSelection ids = cli.value("id") ? trace::IdSelection::parse(*cli.value("id")) : trace::IdSelection{};
 
-    const std::string& path = args[1];
-    std::ifstream file;
-    if (path != "-") {
-      file.open(path, std::ios::binary);
-      if (!file) throw std::runtime_error("cannot read " + path);
-    }
-    trace::TraceReader reader(path == "-" ? std::cin : file, path == "-" ? "<stdin>" : path);
+    const trace::TimeWindow window = command == "cut" ? time_window(cli) : trace::TimeWindow{};
+    InputLog first(args[1]);
+    trace::TraceReader& reader = first.reader();
     try {
       if (command == "decode" && cli.flag("csv")) {
         trace::write_decode_csv(reader, ids, std::cout);
@@ -117,6 +190,14 @@ int main(int argc, char** argv) {
         trace::write_frames_csv(reader, ids, std::cout);
       } else if (command == "stats") {
         trace::write_statistics(reader, ids, cli.flag("json"), std::cout);
+      } else if (command == "cut") {
+        return run_cut(cli, reader, ids, window);
+      } else if (command == "diff") {
+        if (args[1] == "-" && args[2] == "-") throw program::UsageError("diff: A and B cannot both be standard input");
+        InputLog second(args[2]);
+        const bool equal = trace::write_diff(reader, second.reader(), ids, std::cout);
+        std::cout.flush();
+        return equal ? program::kExitDone : 1;
       } else {
         trace::write_canonical_log(reader, ids, std::cout);
       }

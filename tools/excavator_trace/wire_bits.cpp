@@ -85,8 +85,8 @@ unsigned stuffable_bits(const LoggedFrame& frame) noexcept {
 std::uint16_t can_crc15(std::span<const std::uint8_t> bits) noexcept {
   std::uint16_t reg = 0;
   for (const std::uint8_t bit : bits) {
-    const bool top = (((reg >> 14U) & 1U) ^ (bit & 1U)) != 0U;
-    reg = static_cast<std::uint16_t>((reg << 1U) & 0x7FFFU);
+    const bool top = (((static_cast<unsigned>(reg) >> 14U) & 1U) ^ (bit & 1U)) != 0U;
+    reg = static_cast<std::uint16_t>((static_cast<unsigned>(reg) << 1U) & 0x7FFFU);
     if (top) reg ^= 0x4599U;
   }
   return reg;

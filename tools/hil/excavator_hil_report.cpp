@@ -28,15 +28,18 @@ constexpr const char* kUsage = R"(usage: excavator-hil-report --run DIR [--mode 
                             [--scenario homogeneous|bilayered|free] [--config FILE]
                             [--reduced-model] [--out DIR] [--check] [--quiet]
 
-Builds DIR/trajectory.csv and DIR/summary.json (the keys of excavator-sim's, plus "loop")
+Builds DIR/trajectory.csv and DIR/summary.json (the keys of excavator-sim's, plus "loop"
+and "controller_machine", the processor the controller ran on)
 from DIR/controller_samples.csv, DIR/controller.json and DIR/plant_steps.csv written by
 excavator-controller --out DIR and excavator-plant --out DIR. Give the same --scenario,
 --config and --reduced-model as the run had.
 
 options:
   --run DIR         the run's folder (required)
-  --mode MODE       the run's mode: realtime (default) or lockstep
-  --scenario NAME   the run's scenario: homogeneous (default), bilayered, free
+  --mode MODE       the run's mode: realtime or lockstep (default: the one controller.json
+                    records; another one is refused)
+  --scenario NAME   the run's scenario: homogeneous, bilayered, free (default and check: the
+                    same)
   --config FILE     the run's TOML overlay, if it had one
   --reduced-model   the controller ran without Coriolis/centripetal terms
   --out DIR         write there instead of into the run's folder
@@ -46,19 +49,24 @@ options:
   --version         the version and the git revision this program was built from
 
 exit codes: 0 written; 1 --check and the paper's table is not met; 2 bad option or
-            configuration; 4 a log is missing or malformed, or the output cannot be written.
+            configuration, or a --mode or --scenario the run did not have; 4 a log is missing
+            or malformed (the message names file, line and column), or the output cannot be
+            written.
 )";
 
-// What the report takes from controller.json: the allocation count and the `loop` object,
-// checked member by member so that a damaged file is named with the member that is wrong.
+// What the report takes from controller.json: the allocation count, the `loop` object and the
+// machine (uname) the controller ran on, checked member by member so that a damaged file is
+// named with the member that is wrong.
 struct ControllerFigures {
   std::uint64_t heap_allocations_in_loop = 0;
   const excavator::program::JsonValue* loop = nullptr;
+  std::string controller_machine;
 };
 
 ControllerFigures controller_figures(const excavator::program::JsonValue& controller) {
   ControllerFigures figures;
   figures.heap_allocations_in_loop = controller.member("heap_allocations_in_loop").as_uint64();
+  figures.controller_machine = controller.member("controller_machine").as_string();
   const excavator::program::JsonValue& loop = controller.member("loop");
   for (const char* count : {"ticks", "subinterval_overruns", "sample_deadline_misses"}) loop.member(count).as_uint64();
   for (const char* histogram : {"wakeup_latency_us", "compute_us"}) {
@@ -66,6 +74,19 @@ ControllerFigures controller_figures(const excavator::program::JsonValue& contro
   }
   figures.loop = &loop;
   return figures;
+}
+
+// The run's `name` ("mode", "scenario") as controller.json records it; the command line may
+// repeat it but not contradict it (UsageError, exit 2).
+std::string run_option(const excavator::program::CommandLine& cli, const std::string& name,
+                       const excavator::program::JsonValue& controller, const std::filesystem::path& dir) {
+  const std::string recorded = controller.member(name).as_string();
+  if (const auto given = cli.value(name); given && *given != recorded) {
+    throw excavator::program::UsageError("--" + name + " " + *given +
+                                         " does not match the run: " + (dir / "controller.json").string() +
+                                         " records " + name + " '" + recorded + "'");
+  }
+  return recorded;
 }
 
 }  // namespace
@@ -80,18 +101,28 @@ int main(int argc, char** argv) {
     if (!cli.positional().empty()) throw program::UsageError("unexpected argument '" + cli.positional().front() + "'");
     const auto run_dir = cli.value("run");
     if (!run_dir) throw program::UsageError("--run DIR is required");
-    const std::string mode = program::mode_option(cli);
-    const config::Scenario scenario = program::scenario_option(cli);
+    // Checked before any file is read, so that a misspelt value is a usage error.
+    (void)program::mode_option(cli);
+    (void)program::scenario_option(cli);
     config::DigConfiguration cfg = config::load_dig_configuration(program::config_option(cli));
     if (cli.flag("reduced-model")) cfg.controller.reduced_model = true;
 
-    const std::unique_ptr<control::DesiredTrajectory> plan = program::plan_stroke(cfg, scenario);
-
     const std::filesystem::path dir(*run_dir);
-    const auto controller = program::read_controller_log(dir / "controller_samples.csv");
-    const auto plant = plant::read_plant_log(dir / "plant_steps.csv");
     const program::JsonValue controller_json = program::read_json_file(dir / "controller.json");
     const ControllerFigures figures = controller_figures(controller_json);
+    // The run says how it ran: pairing its rows as another mode (lockstep by tick, real time by
+    // clock) or against another scenario's plan would report errors of a run that never was.
+    const std::string mode = run_option(cli, "mode", controller_json, dir);
+    const std::string scenario_name = run_option(cli, "scenario", controller_json, dir);
+    config::Scenario scenario = config::Scenario::homogeneous;
+    if (!config::parse_scenario(scenario_name.c_str(), scenario) || (mode != "realtime" && mode != "lockstep")) {
+      throw std::runtime_error((dir / "controller.json").string() + ": unknown mode '" + mode + "' or scenario '" +
+                               scenario_name + "'");
+    }
+
+    const std::unique_ptr<control::DesiredTrajectory> plan = program::plan_stroke(cfg, scenario);
+    const auto controller = program::read_controller_log(dir / "controller_samples.csv");
+    const auto plant = plant::read_plant_log(dir / "plant_steps.csv");
     if (plant.empty()) throw std::runtime_error((dir / "plant_steps.csv").string() + ": no subinterval logged");
 
     const std::size_t n = plan->samples();
@@ -137,6 +168,7 @@ int main(int argc, char** argv) {
     tools::write_summary_json(out, s, [&figures](program::JsonWriter& json) {
       json.key("loop");
       program::write_json_value(json, *figures.loop);
+      json.key("controller_machine").string(figures.controller_machine);
     });
     if (!cli.flag("quiet")) tools::print_error_table(std::cout, s);
     if (cli.flag("check") && !tools::meets_paper_table(s)) return 1;

@@ -23,14 +23,10 @@
 #include "hal/can/can_bus.hpp"
 #include "hal/can/can_frame.hpp"
 #include "hal/can/id_filter.hpp"
+#include "hal/can/linux/raw_can_socket.hpp"
 #include "hal/can/result.hpp"
 
 namespace hal::can {
-
-/// Storage for one struct can_frame (16 bytes), without the kernel header in this header.
-struct can_frame_bytes {
-  alignas(8) std::array<unsigned char, 16> bytes;
-};
 
 struct SocketCanOptions {
   /// CAN_RAW_LOOPBACK: other sockets on this host see the frames this one sends.
@@ -38,26 +34,6 @@ struct SocketCanOptions {
   /// SO_RCVBUF in bytes (the kernel doubles it and enforces a minimum); 0 keeps the default.
   int receive_buffer_bytes = 0;
 };
-
-struct SocketCanOpenError {
-  enum class Code : std::uint8_t {
-    invalid_interface_name,  ///< empty or longer than 15 characters
-    no_can_support,          ///< EAFNOSUPPORT: the kernel has no CAN at all
-    no_raw_can_support,      ///< EPROTONOSUPPORT: CAN without the can-raw protocol
-    no_such_interface,       ///< no network interface of that name
-    not_a_can_interface,     ///< the interface exists but is not CAN (e.g. "lo")
-    interface_down,          ///< the interface exists but is not up
-    system_error,            ///< any other failing call; `os_error` and `message` say which
-  };
-  Code code = Code::system_error;
-  /// errno of the failing call, 0 when no call failed (a bad name).
-  int os_error = 0;
-  /// One line for the user: what failed, on which interface, and what to do about it.
-  std::string message;
-};
-
-/// Lower-case name of the code ("no_such_interface", …), for logs and test messages.
-[[nodiscard]] std::string_view to_string(SocketCanOpenError::Code code) noexcept;
 
 class SocketCanBus final : public CanBus {
  public:
@@ -68,9 +44,9 @@ class SocketCanBus final : public CanBus {
                                                                      const IdFilter& filter,
                                                                      const SocketCanOptions& options = {});
 
-  ~SocketCanBus() override;
-  SocketCanBus(SocketCanBus&& other) noexcept;
-  SocketCanBus& operator=(SocketCanBus&& other) noexcept;
+  ~SocketCanBus() override = default;
+  SocketCanBus(SocketCanBus&& other) noexcept = default;
+  SocketCanBus& operator=(SocketCanBus&& other) noexcept = default;
   SocketCanBus(const SocketCanBus&) = delete;
   SocketCanBus& operator=(const SocketCanBus&) = delete;
 
@@ -92,14 +68,13 @@ class SocketCanBus final : public CanBus {
   [[nodiscard]] BusHealth health() const noexcept override { return health_; }
 
   /// The socket, for a caller that polls several descriptors; still owned by this object.
-  [[nodiscard]] int native_handle() const noexcept { return fd_; }
+  [[nodiscard]] int native_handle() const noexcept { return fd_.get(); }
   [[nodiscard]] std::string_view interface_name() const noexcept { return {name_.data(), name_length_}; }
 
  private:
-  SocketCanBus(int fd, std::string_view interface_name, const IdFilter& filter) noexcept;
-  void close_socket() noexcept;
+  SocketCanBus(UniqueFd fd, std::string_view interface_name, const IdFilter& filter) noexcept;
 
-  int fd_ = -1;
+  UniqueFd fd_;
   std::array<char, kMaxInterfaceNameLength> name_{};
   std::size_t name_length_ = 0;
   /// Checked again in user space: the kernel filter list has a size limit (512), above which
@@ -113,18 +88,8 @@ class SocketCanBus final : public CanBus {
   static constexpr std::size_t kReceiveBatch = 32;
 
  private:
-  /// One fetched message: the raw frame and its ancillary data (timestamp, drop counter).
-  struct ReceivedMessage {
-    can_frame_bytes raw{};
-    alignas(8) std::array<unsigned char, 64> control{};
-    std::size_t length = 0;
-    std::size_t control_length = 0;
-  };
-  bool fetch_batch() noexcept;
-  std::array<ReceivedMessage, kReceiveBatch> batch_{};
-  std::size_t batch_count_ = 0;
-  std::size_t batch_next_ = 0;
-  bool batch_was_short_ = false;
+  /// struct can_frame is 16 bytes.
+  ReceiveBatch<kReceiveBatch, 16> batch_;
 };
 
 }  // namespace hal::can
