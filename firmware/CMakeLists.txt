@@ -71,6 +71,7 @@ add_library(excavator_program_support STATIC
   program/csv_file.cpp
   program/dig_options.cpp
   program/json_reader.cpp
+  program/link_counters_json.cpp
   program/json_writer.cpp
   program/loop_statistics_json.cpp
   program/program_main.cpp

@@ -10,6 +10,7 @@
 #include "firmware/program/bus_setup.hpp"
 #include "firmware/program/dig_options.hpp"
 #include "firmware/program/json_writer.hpp"
+#include "firmware/program/link_counters_json.hpp"
 #include "firmware/program/loop_statistics_json.hpp"
 #include "firmware/program/program_main.hpp"
 #include "firmware/program/stroke_plan.hpp"
@@ -133,17 +134,7 @@ int main(int argc, char** argv) {
       json.key("skipped_syncs").integer(report.skipped_syncs);
       json.key("end_stop_hits").integer(machine.end_stop_hits());
       json.key("log_dropped").integer(log.dropped());
-      json.key("rejected_frames").begin_object();
-      json.key("bad_crc").integer(rj.bad_crc);
-      json.key("bad_counter").integer(rj.bad_counter);
-      json.key("wrong_length").integer(rj.wrong_length);
-      json.key("out_of_range").integer(rj.out_of_range);
-      json.key("foreign_id").integer(rj.foreign_id);
-      json.key("total").integer(rj.total());
-      json.end_object();
-      json.key("lost_frames").integer(rj.lost);
-      json.key("frames_sent").integer(link.sends().sent);
-      json.key("frames_not_encodable").integer(link.sends().unencodable);
+      program::write_link_counters(json, rj, link.sends());
       json.key("loop");
       program::write_loop_statistics(json, report.loop);
       json.end_object();

@@ -19,6 +19,7 @@
 #include "firmware/program/controller_log_file.hpp"
 #include "firmware/program/dig_options.hpp"
 #include "firmware/program/json_writer.hpp"
+#include "firmware/program/link_counters_json.hpp"
 #include "firmware/program/loop_statistics_json.hpp"
 #include "firmware/program/program_main.hpp"
 #include "firmware/program/stroke_plan.hpp"
@@ -150,17 +151,7 @@ int main(int argc, char** argv) {
       json.key("memory_locked").boolean(rt.memory_locked);
       json.key("fifo_scheduling").boolean(rt.fifo_scheduling);
       json.key("log_dropped").integer(log.dropped());
-      json.key("rejected_frames").begin_object();
-      json.key("bad_crc").integer(rj.bad_crc);
-      json.key("bad_counter").integer(rj.bad_counter);
-      json.key("wrong_length").integer(rj.wrong_length);
-      json.key("out_of_range").integer(rj.out_of_range);
-      json.key("foreign_id").integer(rj.foreign_id);
-      json.key("total").integer(rj.total());
-      json.end_object();
-      json.key("lost_frames").integer(rj.lost);
-      json.key("frames_sent").integer(link.sends().sent);
-      json.key("frames_not_encodable").integer(link.sends().unencodable);
+      program::write_link_counters(json, rj, link.sends());
       json.key("frames_refused_by_bus").integer(link.sends().bus_refused);
       json.key("loop");
       program::write_loop_statistics(json, stats);
