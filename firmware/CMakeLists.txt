@@ -17,6 +17,11 @@ add_library(excavator_firmware STATIC
   control/desired_trajectory.cpp
   control/digging_controller.cpp
   control/dig_task.cpp
+  control/first_order_lag.cpp
+  control/sampled_data_design.cpp
+  control/lag_compensator.cpp
+  control/velocity_observer.cpp
+  control/robust_dig_law.cpp
   config/dig_configuration.cpp
   app/latency_histogram.cpp
   app/dig_controller_app.cpp
@@ -67,9 +72,11 @@ add_custom_target(excavator_build_version
 add_library(excavator_program_support STATIC
   program/bus_setup.cpp
   program/command_line.cpp
+  program/controller_assembly.cpp
   program/controller_log_file.cpp
   program/csv_file.cpp
   program/dig_options.cpp
+  program/dig_rehearsal.cpp
   program/json_reader.cpp
   program/link_counters_json.cpp
   program/json_writer.cpp

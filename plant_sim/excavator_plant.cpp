@@ -18,6 +18,11 @@ ExcavatorPlant::ExcavatorPlant(const config::PlantConfig& config, const model::S
       subinterval_s_(subinterval_s),
       noise_rng_(config.noise_seed),
       noise_(0.0, 1.0) {
+  if (config.soil.set) {
+    // The true soil of [plant.soil.*] (equal to [soil.*] unless the configuration overlays it).
+    soil_.top = config.soil.silty_clay;
+    soil_.lower = config.soil.lower_layer;
+  }
   state_.theta_rad = initial_theta_rad;
   update_pose();
   model::advance_cut(soil_, bucket_, cut_, tip_m_);

@@ -2,7 +2,8 @@
 /// The "true" hydraulic excavator and its soil: what the controller's commands act on.
 ///
 /// Its parameters are its own copy (PlantConfig::model), so it can differ from the controller's
-/// nominal model. Per subinterval (0.001 s) it integrates Eq. (2) with classical RK4:
+/// nominal model; so can its soil (PlantConfig::soil, when set, replaces the layers of the
+/// profile it is given). Per subinterval (0.001 s) it integrates Eq. (2) with classical RK4:
 ///     D(θ)·θ̈ + C(θ, θ̇)·θ̇ + G(θ) + β·θ̇ = Γ(θ)·F + Jᵀ(θ)·f_soil
 /// with the cylinder forces F saturated at their pressure limits and either equal to the held
 /// command (ideal actuator, as in the paper) or lagging it through a first-order pressure loop.

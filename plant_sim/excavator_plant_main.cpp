@@ -1,6 +1,5 @@
 // excavator-plant: the simulated hydraulic excavator and soil as a process on a CAN bus, the
 // peer of excavator-controller in the HIL runs (hal/excavator.dbc).
-#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -21,6 +20,7 @@
 #include "hal/os/stop_signal.hpp"
 #include "plant_sim/plant_log_file.hpp"
 #include "plant_sim/plant_node.hpp"
+#include "plant_sim/plant_node_settings.hpp"
 
 namespace {
 
@@ -69,21 +69,8 @@ int main(int argc, char** argv) {
     plant::ExcavatorPlant machine(cfg.plant, config::plant_soil(cfg.soil, scenario), cfg.timing.subinterval_s,
                                   plan->at(0).theta_rad);
 
-    const double subinterval_s = cfg.timing.subinterval_s;
-    plant::PlantNodeSettings settings;
-    settings.mode = mode_name == "lockstep" ? plant::PlantMode::lockstep : plant::PlantMode::realtime;
-    settings.subinterval_ns = static_cast<std::int64_t>(std::llround(subinterval_s * 1e9));
-    settings.command_timeout_subintervals = cfg.runtime.command_timeout_subintervals;
-    settings.lockstep_command_timeout_ns =
-        static_cast<std::int64_t>(std::llround(cfg.runtime.lockstep_command_timeout_s * 1e9));
-    settings.status_period_subintervals = static_cast<int>(std::llround(cfg.runtime.status_period_s / subinterval_s));
-    settings.exit_after_lock_ns = static_cast<std::int64_t>(std::llround(3.0 * cfg.runtime.status_period_s * 1e9));
-    const std::uint64_t stroke_steps = (plan->samples() + static_cast<std::size_t>(cfg.timing.hold_before_dig_samples +
-                                                                                   cfg.timing.hold_after_dig_samples)) *
-                                       static_cast<std::size_t>(cfg.timing.subintervals_per_sample());
-    // Real time also runs while the controller starts up: allow for its whole wait.
-    settings.max_steps =
-        2 * stroke_steps + static_cast<std::uint64_t>(std::llround(cfg.runtime.plant_wait_timeout_s / subinterval_s));
+    const plant::PlantNodeSettings settings = plant::plant_node_settings(
+        cfg, mode_name == "lockstep" ? plant::PlantMode::lockstep : plant::PlantMode::realtime, plan->samples());
     // max_steps is a few thousand subintervals: it fits std::size_t on the 32-bit targets too.
     std::vector<plant::PlantStepRecord> log_storage(static_cast<std::size_t>(settings.max_steps + 2));
     plant::PlantLog log(log_storage);

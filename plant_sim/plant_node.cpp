@@ -41,6 +41,15 @@ void PlantNode::handle(const PlantInputs& in, std::int64_t now_ns) {
   if (in.controller_status_seen && in.controller_state == hal::io::ControllerState::safe_hold) {
     lock(hal::io::FaultCode::command_timeout, now_ns);
   }
+  if (in.controller_status_seen && in.controller_state == hal::io::ControllerState::finished &&
+      state_ != hal::io::PlantState::locked) {
+    // The hand-over at the end of a dig: the valves close on the controller's word. The locked
+    // status that confirms it goes out first, ahead of this pass's sensor sets, so the
+    // controller has it with the first of them (in lockstep it reads no further).
+    lock(hal::io::FaultCode::none, now_ns);
+    handed_over_ = true;
+    maybe_send_status(true);
+  }
   if (in.command_received && state_ != hal::io::PlantState::locked) {
     plant_.set_command(in.command_N);
     if (state_ == hal::io::PlantState::boot) {
@@ -85,9 +94,13 @@ PlantRunReport PlantNode::run(const volatile std::sig_atomic_t* stop) {
   report_.loop.wall_ns = clock_.now_ns() - started_ns;
   report_.loop.machine_ns = static_cast<std::int64_t>(report_.loop.ticks) * settings_.subinterval_ns;
   if (report_.exit == PlantExit::command_loss && report_.last_inputs.controller_status_seen &&
-      report_.last_inputs.controller_state == hal::io::ControllerState::done) {
+      (report_.last_inputs.controller_state == hal::io::ControllerState::done ||
+       report_.last_inputs.controller_state == hal::io::ControllerState::finished)) {
     report_.exit = PlantExit::dig_complete;
   }
+  // A stop request closes the valves before the process goes: a simulated machine left
+  // running would still answer as if it were driven.
+  if (report_.exit == PlantExit::stopped) lock(hal::io::FaultCode::stop_requested, clock_.now_ns());
   maybe_send_status(true);
   io_.flush();
   return report_;
@@ -132,6 +145,7 @@ PlantRunReport PlantNode::run_realtime(const volatile std::sig_atomic_t* stop) {
     }
     maybe_send_status(false);
     io_.flush();  // the subinterval's sensor frames and the status, if due: one bus call
+    if (handed_over_) return report_.exit = PlantExit::dig_complete, report_;
     const std::int64_t now = ticker_.origin_ns() + static_cast<std::int64_t>(plant_.steps()) * dt;
     if (should_exit(now)) return report_.exit = PlantExit::command_loss, report_;
   }
@@ -196,6 +210,7 @@ PlantRunReport PlantNode::run_lockstep(const volatile std::sig_atomic_t* stop) {
     }
     maybe_send_status(false);
     io_.flush();  // the answer to a SYNC burst (its sensor sets, the status if due): one bus call
+    if (handed_over_) return report_.exit = PlantExit::dig_complete, report_;
     if (should_exit(now)) return report_.exit = PlantExit::command_loss, report_;
   }
 }

@@ -12,7 +12,10 @@
 ///   for runtime.lockstep_command_timeout_s of wall time, or at once when the controller reports
 ///   safe_hold. A lock is latched until the process restarts, like a machine whose valves need
 ///   an operator reset.
-/// - Ends after it has been locked for `exit_after_lock_ns`, or on request.
+/// - Locks at once, with no fault, when the controller reports `finished` (the hand-over at the
+///   end of a dig), sends that subinterval's frames with its locked status and ends.
+/// - Otherwise ends after it has been locked for `exit_after_lock_ns`, or on request (SIGTERM,
+///   SIGINT: locks with stop_requested and reports it before it ends).
 ///
 /// No allocation in the loop; all I/O through PlantIo and hal::io::LoopClock.
 #include <csignal>
@@ -44,7 +47,7 @@ struct PlantNodeSettings {
 };
 
 enum class PlantExit {
-  dig_complete,  ///< locked after the controller's last status said done
+  dig_complete,  ///< locked on the controller's hand-over (`finished`), or after its last status said done
   command_loss,  ///< locked because commands stopped (or the controller reported safe_hold)
   max_steps,
   stopped,  ///< asked to stop (signal)
@@ -98,6 +101,7 @@ class PlantNode {
   bool status_due_ = true;
   std::uint64_t last_status_step_ = 0;
   bool ever_commanded_ = false;
+  bool handed_over_ = false;    // locked on the controller's `finished`: the run ends
   int quiet_subintervals_ = 0;  // real time: on-schedule subintervals since the last command
   PlantRunReport report_;
 };

@@ -17,14 +17,16 @@ endif()
 # Host only. A cross build (CMakePresets.json: aarch64, armhf) runs the suites above under
 # qemu-user through CMAKE_CROSSCOMPILING_EMULATOR; these cannot run that way: the tool tests
 # start the built programs from Python (no emulator in between), the sandbox and HIL tests boot
-# user-mode Linux, a host program, around them, the cross tests cross-build this tree from
-# the host, the install tests build a downstream project with the host's compiler, the fuzz
-# and sanitize tests build sub-builds with the host's compilers, and the benchmarks need the
-# target's Google Benchmark and would time the emulator.
+# user-mode Linux, a host program, around them, the golden-trace tests start excavator-trace
+# from Python too, the cross tests cross-build this tree from the host, the install tests build
+# a downstream project with the host's compiler, the fuzz and sanitize tests build sub-builds
+# with the host's compilers, and the benchmarks need the target's Google Benchmark and would
+# time the emulator.
 if(NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(tools)
   add_subdirectory(sandbox)
   add_subdirectory(hil)
+  add_subdirectory(traces)
   add_subdirectory(cross)
   add_subdirectory(install)
   add_subdirectory(architecture)

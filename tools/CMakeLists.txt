@@ -44,8 +44,9 @@ target_link_libraries(excavator-bus-recorder PRIVATE excavator_program_support e
                       excavator_lockstep_timeline)
 excavator_target_defaults(excavator-bus-recorder)
 
-# excavator-trace: reads candump logs with the DBC (decode, frames, stats, log); the one
-# program scripts and tests use instead of parsing logs themselves.
+# excavator-trace: reads candump logs with the DBC (decode, frames, stats, log, cut, diff) and
+# replays them into a node (replay); the one program scripts and tests use instead of parsing
+# logs themselves.
 add_executable(excavator-trace
   excavator_trace/main.cpp
   excavator_trace/decode_command.cpp
@@ -54,10 +55,17 @@ add_executable(excavator-trace
   excavator_trace/frames_command.cpp
   excavator_trace/id_selection.cpp
   excavator_trace/message_catalogue.cpp
+  excavator_trace/replay_clock.cpp
+  excavator_trace/replay_command.cpp
+  excavator_trace/replay_nodes.cpp
+  excavator_trace/replay_script.cpp
   excavator_trace/stats_command.cpp
   excavator_trace/trace_reader.cpp
   excavator_trace/trace_statistics.cpp
   excavator_trace/trace_text.cpp
   excavator_trace/wire_bits.cpp)
-target_link_libraries(excavator-trace PRIVATE excavator_program_support excavator_protocol excavator_can)
+# replay runs the real nodes: the firmware (excavator_firmware through the program support),
+# the plant, and their links.
+target_link_libraries(excavator-trace PRIVATE excavator_program_support excavator_protocol excavator_can
+                      excavator_plant excavator_hal_link)
 excavator_target_defaults(excavator-trace)

@@ -11,13 +11,16 @@ void send_actions(const TickActions& actions, ControllerIo& io, DigControllerApp
   if (actions.send_status) io.send_status(app.status(overruns));
 }
 
+bool stop_asked(const volatile std::sig_atomic_t* stop) { return stop != nullptr && *stop != 0; }
+
 std::uint64_t run_realtime(const LoopSettings& s, LoopClock& clock, ControllerIo& io, DigControllerApp& app,
-                           LoopStatistics& stats) {
+                           LoopStatistics& stats, const volatile std::sig_atomic_t* stop) {
   const std::int64_t sample_ns = s.subinterval_ns * s.subintervals_per_sample;
   std::int64_t origin_ns = clock.now_ns() + s.subinterval_ns;
   SensorSnapshot sensors;
   std::uint64_t tick = 0;
   for (; tick < s.max_ticks && !app.finished(); ++tick) {
+    if (stop_asked(stop)) app.request_stop();
     const bool was_waiting = app.state() == ControllerState::wait_for_plant;
     const std::int64_t scheduled_ns = origin_ns + static_cast<std::int64_t>(tick) * s.subinterval_ns;
     clock.sleep_until(scheduled_ns);
@@ -60,7 +63,7 @@ std::uint64_t run_realtime(const LoopSettings& s, LoopClock& clock, ControllerIo
 constexpr std::uint64_t kComputeSampleEvery = 16;
 
 std::uint64_t run_lockstep(const LoopSettings& s, LoopClock& clock, ControllerIo& io, DigControllerApp& app,
-                           LoopStatistics& stats) {
+                           LoopStatistics& stats, const volatile std::sig_atomic_t* stop) {
   const auto per_sample = static_cast<std::uint32_t>(s.subintervals_per_sample);
   SensorSnapshot sensors;
   std::uint64_t tick = 0;             // loop ticks, including those spent waiting for the plant
@@ -72,10 +75,13 @@ std::uint64_t run_lockstep(const LoopSettings& s, LoopClock& clock, ControllerIo
   std::int64_t previous_sample_ns = -1;
   bool asked_initial = false;
   for (; tick < s.max_ticks && !app.finished(); ++tick) {
+    // A stop request ends the loop at this tick: no more SYNC, no wait for the plant.
+    const bool stopping = stop_asked(stop);
+    if (stopping) app.request_stop();
     const ControllerState state = app.state();
-    const bool active =
-        state == ControllerState::hold || state == ControllerState::dig || state == ControllerState::done;
-    const bool waiting = state == ControllerState::wait_for_plant;
+    const bool active = !stopping && (state == ControllerState::hold || state == ControllerState::dig ||
+                                      state == ControllerState::done || state == ControllerState::finished);
+    const bool waiting = !stopping && state == ControllerState::wait_for_plant;
     if (waiting) {
       // SYNC(0) asks for the initial state, again after each reply timeout until the plant
       // answers (it may start after us).
@@ -127,8 +133,8 @@ std::uint64_t run_lockstep(const LoopSettings& s, LoopClock& clock, ControllerIo
     }
     ++stats.ticks;
     const ControllerState after = app.state();
-    const bool now_active =
-        after == ControllerState::hold || after == ControllerState::dig || after == ControllerState::done;
+    const bool now_active = after == ControllerState::hold || after == ControllerState::dig ||
+                            after == ControllerState::done || after == ControllerState::finished;
     if (now_active && plant_moved_on) ++plant_tick;
     if (after == ControllerState::safe_hold) {
       io.flush();  // the fault's status frame goes out before the pause
@@ -143,10 +149,10 @@ std::uint64_t run_lockstep(const LoopSettings& s, LoopClock& clock, ControllerIo
 }  // namespace
 
 std::uint64_t run_control_loop(const LoopSettings& settings, LoopClock& clock, ControllerIo& io, DigControllerApp& app,
-                               LoopStatistics& stats) {
+                               LoopStatistics& stats, const volatile std::sig_atomic_t* stop) {
   const std::int64_t started_ns = clock.now_ns();
-  const std::uint64_t ticks = settings.mode == LoopMode::realtime ? run_realtime(settings, clock, io, app, stats)
-                                                                  : run_lockstep(settings, clock, io, app, stats);
+  const std::uint64_t ticks = settings.mode == LoopMode::realtime ? run_realtime(settings, clock, io, app, stats, stop)
+                                                                  : run_lockstep(settings, clock, io, app, stats, stop);
   stats.wall_ns = clock.now_ns() - started_ns;
   stats.machine_ns = static_cast<std::int64_t>(ticks) * settings.subinterval_ns;
   return ticks;

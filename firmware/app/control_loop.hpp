@@ -12,6 +12,7 @@
 /// one clock read per sample (a compute-time read on every 16th).
 ///
 /// No allocation and no OS call of its own: everything goes through LoopClock and ControllerIo.
+#include <csignal>
 #include <cstdint>
 
 #include "firmware/app/dig_controller_app.hpp"
@@ -35,8 +36,11 @@ struct LoopSettings {
   std::uint64_t max_ticks = 0;
 };
 
-/// Runs until app.finished() or max_ticks; returns the number of ticks run.
+/// Runs until app.finished() or max_ticks; returns the number of ticks run. `stop` (a flag a
+/// signal handler sets, or null) is read at the start of every tick: once it is non-zero the
+/// app is asked to stop (DigControllerApp::request_stop), which ends the loop at that tick.
 [[nodiscard]] std::uint64_t run_control_loop(const LoopSettings& settings, LoopClock& clock, ControllerIo& io,
-                                             DigControllerApp& app, LoopStatistics& stats);
+                                             DigControllerApp& app, LoopStatistics& stats,
+                                             const volatile std::sig_atomic_t* stop = nullptr);
 
 }  // namespace excavator::app

@@ -70,67 +70,11 @@ TickActions DigControllerApp::on_tick(std::uint64_t tick, const SensorSnapshot& 
   if (sensors.last_rejection != FaultCode::none) last_rejection_ = sensors.last_rejection;
   if (sensors.complete) last_complete_tick_ = tick;
 
-  const bool active =
-      state_ == ControllerState::hold || state_ == ControllerState::dig || state_ == ControllerState::done;
-  if (state_ == ControllerState::wait_for_plant) {
-    if (sensors.bus_off) {
-      latch(FaultCode::bus_off, tick);
-    } else if (sensors.complete && sensors.plant_status_seen && sensors.plant_state != PlantState::locked) {
-      origin_tick_ = tick;
-      missing_ticks_ = 0;
-      enter(ControllerState::hold);
-    } else if (now_ns - start_ns_ >= plant_wait_ns_) {
-      latch(FaultCode::heartbeat_timeout, tick);
-    }
-  } else if (active) {
-    if (sensors.complete) {
-      missing_ticks_ = 0;
-      catch_up_ticks_while_missing_ = 0;
-    } else if (!catching_up) {
-      ++missing_ticks_;
-    } else {
-      ++catch_up_ticks_while_missing_;
-    }
-    if (sensors.value_out_of_range || (sensors.complete && outside(plausible_, sensors.reading.theta_rad))) {
-      latch(FaultCode::value_out_of_range, tick);
-    } else if (sensors.bus_off) {
-      latch(FaultCode::bus_off, tick);
-    } else if (sensors.plant_status_seen && sensors.plant_state == PlantState::locked) {
-      latch(FaultCode::plant_locked, tick);
-    } else if (missing_ticks_ >= sensor_timeout_ticks_) {
-      latch(FaultCode::sensor_timeout, tick);
-    }
+  supervise(tick, sensors, now_ns, catching_up);
+  if (state_ == ControllerState::hold || state_ == ControllerState::dig || state_ == ControllerState::done ||
+      (state_ == ControllerState::finished && !finished_)) {
+    command(tick, sensors, now_ns, actions);
   }
-
-  if (state_ == ControllerState::hold || state_ == ControllerState::dig || state_ == ControllerState::done) {
-    control::ControlOutput out;
-    if (task_.on_subinterval(tick - origin_tick_, sensors.reading, out)) {
-      if (out.status != control::ControlStatus::ok) {
-        latch(FaultCode::unreachable_target, tick);
-      } else {
-        actions.send_command = true;
-        actions.sample_tick = true;
-        actions.command_N = out.command_N;
-        pending_.task_sample = task_.last_sample();
-        pending_.plan_sample = task_.last_plan_sample();
-        pending_.tick = tick - origin_tick_;
-        pending_.source_tick = sensors.reading.source_tick;
-        pending_.time_ns = now_ns;
-        pending_.measured = task_.last_measurement();
-        pending_.output = out;
-        pending_valid_ = true;
-        if (task_.finished()) {
-          if (state_ == ControllerState::done) ++done_samples_;
-          enter(ControllerState::done);
-          if (done_samples_ >= hold_after_samples_) finished_ = true;
-        } else {
-          enter(task_.holding() ? ControllerState::hold : ControllerState::dig);
-        }
-        pending_.state = state_;
-      }
-    }
-  }
-
   if (state_ == ControllerState::safe_hold && tick - fault_tick_ >= 3 * status_period_ticks_) {
     finished_ = true;  // the fault has been on the bus for three heartbeats
   }
@@ -140,6 +84,95 @@ TickActions DigControllerApp::on_tick(std::uint64_t tick, const SensorSnapshot& 
     last_status_tick_ = tick;
   }
   return actions;
+}
+
+void DigControllerApp::supervise(std::uint64_t tick, const SensorSnapshot& sensors, std::int64_t now_ns,
+                                 bool catching_up) {
+  if (stop_requested_ && !finished_) {
+    latch(FaultCode::stop_requested, tick);  // no-op for the fault if one was latched before
+    finished_ = true;                        // the status goes out with this tick
+  } else if (state_ == ControllerState::finished) {
+    supervise_handover(tick, sensors);
+  } else if (state_ == ControllerState::wait_for_plant) {
+    if (sensors.bus_off) {
+      latch(FaultCode::bus_off, tick);
+    } else if (sensors.complete && sensors.plant_status_seen && sensors.plant_state != PlantState::locked) {
+      origin_tick_ = tick;
+      missing_ticks_ = 0;
+      enter(ControllerState::hold);
+    } else if (now_ns - start_ns_ >= plant_wait_ns_) {
+      latch(FaultCode::heartbeat_timeout, tick);
+    }
+  } else if (state_ == ControllerState::hold || state_ == ControllerState::dig || state_ == ControllerState::done) {
+    supervise_dig(tick, sensors, catching_up);
+  }
+}
+
+void DigControllerApp::supervise_dig(std::uint64_t tick, const SensorSnapshot& sensors, bool catching_up) {
+  if (sensors.complete) {
+    missing_ticks_ = 0;
+    catch_up_ticks_while_missing_ = 0;
+  } else if (!catching_up) {
+    ++missing_ticks_;
+  } else {
+    ++catch_up_ticks_while_missing_;
+  }
+  if (sensors.value_out_of_range || (sensors.complete && outside(plausible_, sensors.reading.theta_rad))) {
+    latch(FaultCode::value_out_of_range, tick);
+  } else if (sensors.bus_off) {
+    latch(FaultCode::bus_off, tick);
+  } else if (sensors.plant_status_seen && sensors.plant_state == PlantState::locked) {
+    latch(FaultCode::plant_locked, tick);
+  } else if (missing_ticks_ >= sensor_timeout_ticks_) {
+    latch(FaultCode::sensor_timeout, tick);
+  }
+}
+
+void DigControllerApp::supervise_handover(std::uint64_t tick, const SensorSnapshot& sensors) {
+  if (sensors.value_out_of_range) {
+    latch(FaultCode::value_out_of_range, tick);
+  } else if (sensors.bus_off) {
+    latch(FaultCode::bus_off, tick);
+  } else if (sensors.plant_status_seen && sensors.plant_state == PlantState::locked) {
+    handover_confirmed_ = true;
+    finished_ = true;
+  } else if (tick - handover_tick_ >= 3 * status_period_ticks_) {
+    finished_ = true;  // unconfirmed: the plant's command timeout closes its valves
+  }
+}
+
+void DigControllerApp::command(std::uint64_t tick, const SensorSnapshot& sensors, std::int64_t now_ns,
+                               TickActions& actions) {
+  control::ControlOutput out;
+  if (!task_.on_subinterval(tick - origin_tick_, sensors.reading, out)) return;
+  if (out.status != control::ControlStatus::ok) {
+    latch(FaultCode::unreachable_target, tick);
+    return;
+  }
+  actions.send_command = true;
+  actions.sample_tick = true;
+  actions.command_N = out.command_N;
+  pending_.task_sample = task_.last_sample();
+  pending_.plan_sample = task_.last_plan_sample();
+  pending_.tick = tick - origin_tick_;
+  pending_.source_tick = sensors.reading.source_tick;
+  pending_.time_ns = now_ns;
+  pending_.measured = task_.last_measurement();
+  pending_.output = out;
+  // The hand-over's commands hold the end pose; they are not samples of the dig.
+  pending_valid_ = state_ != ControllerState::finished;
+  if (state_ == ControllerState::finished) return;  // holding the end pose until the plant locks
+  if (task_.finished()) {
+    if (state_ == ControllerState::done) ++done_samples_;
+    enter(ControllerState::done);
+  } else {
+    enter(task_.holding() ? ControllerState::hold : ControllerState::dig);
+  }
+  pending_.state = state_;
+  if (state_ == ControllerState::done && done_samples_ >= hold_after_samples_) {
+    enter(ControllerState::finished);
+    handover_tick_ = tick;
+  }
 }
 
 void DigControllerApp::on_command_sent(std::int64_t now_ns) {

@@ -18,6 +18,14 @@
 ///   the loop clock (on_tick's `now_ns`), not in ticks: a lockstep tick waiting for an absent
 ///   plant lasts a whole reply timeout.
 ///
+/// The end of a dig is a hand-over, never a sudden stop: after the plan (dig) and the hold of
+/// its end pose (done), the controller reports `finished` and keeps commanding the end pose
+/// until the plant answers `locked` (its load-holding valves closed), then ends. The plant's
+/// lock is the expected answer here, not a fault, and missing sensor frames no longer matter
+/// (a plant that locked may stop). Should the answer not come within three heartbeats, the
+/// controller ends anyway, unconfirmed: the plant's command timeout then closes its valves.
+/// Only the samples up to the end of `done` are logged; the hand-over's commands are not.
+///
 /// on_tick(): O(1), no allocation, no OS call.
 #include <cstdint>
 
@@ -62,13 +70,25 @@ class DigControllerApp {
   /// Called by the loop once the command of a sample tick is on the bus.
   void on_command_sent(std::int64_t now_ns);
 
+  /// An orderly stop (SIGTERM, SIGINT): the next on_tick() latches stop_requested (safe_hold:
+  /// no more commands, so the plant locks at once on the status), sends that status and
+  /// finishes in the same tick, in whatever state the dig was. Idempotent.
+  void request_stop() { stop_requested_ = true; }
+
   [[nodiscard]] ControllerState state() const { return state_; }
   [[nodiscard]] FaultCode fault() const { return fault_; }
   /// The reported fault: the latched one, else the latest frame rejection reason.
   [[nodiscard]] FaultCode reported_fault() const { return fault_ != FaultCode::none ? fault_ : last_rejection_; }
-  /// True when the loop should end: the end pose has been held, or safe hold has been
+  /// True when the loop should end: the dig was handed over (see above), or safe hold has been
   /// reported for long enough to be seen on the bus.
   [[nodiscard]] bool finished() const { return finished_; }
+  /// True when the dig ended in `finished`: every sample commanded, the end pose held.
+  [[nodiscard]] bool completed() const { return state_ == ControllerState::finished && finished_; }
+  /// True when the plant confirmed the hand-over with `locked` (false after the three-heartbeat
+  /// bound, or before the end).
+  [[nodiscard]] bool handover_confirmed() const { return handover_confirmed_; }
+  /// Tick at which `finished` began (valid once it did).
+  [[nodiscard]] std::uint64_t handover_tick() const { return handover_tick_; }
   /// Tick at which the fault was latched (valid when fault() != none).
   [[nodiscard]] std::uint64_t fault_tick() const { return fault_tick_; }
   /// Catch-up ticks among those between the last complete sensor set and the fault.
@@ -81,6 +101,12 @@ class DigControllerApp {
 
  private:
   void latch(FaultCode fault, std::uint64_t tick);
+  /// The state machine's transitions and the fault checks of this tick, before the law runs.
+  void supervise(std::uint64_t tick, const SensorSnapshot& sensors, std::int64_t now_ns, bool catching_up);
+  void supervise_dig(std::uint64_t tick, const SensorSnapshot& sensors, bool catching_up);
+  void supervise_handover(std::uint64_t tick, const SensorSnapshot& sensors);
+  /// Runs the DigTask; on a sample tick fills the command and the pending log record.
+  void command(std::uint64_t tick, const SensorSnapshot& sensors, std::int64_t now_ns, TickActions& actions);
   void enter(ControllerState state);
 
   control::DigTask& task_;
@@ -106,6 +132,9 @@ class DigControllerApp {
   std::uint64_t fault_catch_up_ticks_ = 0;
   int done_samples_ = 0;
   bool finished_ = false;
+  std::uint64_t handover_tick_ = 0;
+  bool handover_confirmed_ = false;
+  bool stop_requested_ = false;
   std::uint32_t rejected_ = 0;
   std::uint32_t lost_ = 0;
   ControllerSampleRecord pending_;

@@ -11,6 +11,7 @@
 #include "firmware/config/toml_library.hpp"
 #include "firmware/control/digging_controller.hpp"
 #include "firmware/control/gain_design.hpp"
+#include "firmware/control/sampled_data_design.hpp"
 #include "firmware/model/hydraulic_cylinders.hpp"
 
 namespace excavator::config {
@@ -300,6 +301,46 @@ model::SoilLayer bind_layer(Binder& b, const std::string& name) {
   return l;
 }
 
+// [plant.soil.*]: the true soil's resistances and density, falling back to [soil.*].
+model::SoilLayer bind_plant_layer(Binder& b, const std::string& name, const model::SoilLayer& expected) {
+  model::SoilLayer l = expected;  // the friction coefficient is not overlaid
+  const std::string own = "plant.soil." + name + ".";
+  const std::string shared = "soil." + name + ".";
+  l.cutting_resistance_N_m2 =
+      b.number({own + "cutting_resistance_N_m2", shared + "cutting_resistance_N_m2"}, 0.0, kHuge);
+  l.filling_resistance_N_m3 =
+      b.number({own + "filling_resistance_N_m3", shared + "filling_resistance_N_m3"}, 0.0, kHuge);
+  l.density_kg_m3 = b.number({own + "density_kg_m3", shared + "density_kg_m3"}, 0.0, 1e5);
+  return l;
+}
+
+// [controller.robust] (robust_law_settings.hpp), with the checks that keep its design finite.
+control::RobustLawSettings bind_robust_law(Binder& b, const config::TimingConfig& timing) {
+  control::RobustLawSettings r;
+  r.actuator_time_constant_s = b.number({"controller.robust.actuator_time_constant_s"}, 0.0, 1.0);
+  r.overshoot_fraction = b.number({"controller.robust.overshoot_fraction"}, 0.0, 1.0, true);
+  if (!(r.overshoot_fraction < 1.0)) b.fail(b.current_key(), "must be below 1");
+  r.settling_time_s =
+      b.number({"controller.robust.settling_time_s"}, config::kMinSettlingTime_s, config::kMaxSettlingTime_s);
+  r.actuator_pole_z = b.number({"controller.robust.actuator_pole_z"}, -0.99, 0.99);
+  // Up to the subinterval's Nyquist rate: beyond it the observer's poles would alias.
+  const double nyquist_rad_s = 3.14159265358979 / timing.subinterval_s;
+  r.observer_bandwidth_rad_s = b.number({"controller.robust.observer_bandwidth_rad_s"}, 0.0, nyquist_rad_s, true);
+  r.disturbance_rejection = b.number({"controller.robust.disturbance_rejection"}, 0.0, 1.0);
+  r.disturbance_filter_time_constant_s = b.number({"controller.robust.disturbance_filter_time_constant_s"}, 0.0, 10.0);
+  r.force_filter_time_constant_s = b.number({"controller.robust.force_filter_time_constant_s"}, 0.0, 1.0);
+  const control::HeldLag lag{timing.sample_period_s, r.actuator_time_constant_s};
+  const control::SampledDesign design = control::design_sampled_gains(
+      control::TransientSpec{r.overshoot_fraction, r.settling_time_s}, lag, r.actuator_pole_z);
+  if (design.status != control::SampledDesignStatus::ok) {
+    b.fail("controller.robust.settling_time_s",
+           "with controller.robust.overshoot_fraction, actuator_time_constant_s and actuator_pole_z gives no "
+           "sampled-data gains",
+           "controller.robust.overshoot_fraction");
+  }
+  return r;
+}
+
 std::string file_type_name(std::filesystem::file_type type) {
   switch (type) {
     case std::filesystem::file_type::directory: return "a directory";
@@ -392,6 +433,7 @@ config::DigConfiguration load_dig_configuration_from_text(std::string_view user_
   c.runtime.lockstep_command_timeout_s = b.number({"runtime.lockstep_command_timeout_s"}, 0.0, 60.0, true);
   c.runtime.status_period_s = b.number({"runtime.status_period_s"}, 0.0, 10.0, true);
   c.runtime.plant_wait_timeout_s = b.number({"runtime.plant_wait_timeout_s"}, 0.0, 3600.0, true);
+  c.runtime.rehearse_before_loop = b.boolean({"runtime.rehearse_before_loop"});
 
   c.nominal = bind_excavator(b, "model");
   check_actuation_over_limits(b, c.nominal, "model");
@@ -433,6 +475,9 @@ config::DigConfiguration load_dig_configuration_from_text(std::string_view user_
   c.controller.expected_soil = b.choice({"controller.expected_soil"}, {"silty_clay", "none"}) == "none"
                                    ? config::ExpectedSoil::none
                                    : config::ExpectedSoil::silty_clay;
+  c.controller.law = b.choice({"controller.law"}, {"paper", "robust"}) == "robust" ? control::ControlLaw::robust
+                                                                                   : control::ControlLaw::paper;
+  c.controller.robust = bind_robust_law(b, c.timing);
 
   c.plant.actuator = b.choice({"plant.actuator"}, {"ideal", "first_order"}) == "first_order"
                          ? config::ActuatorKind::first_order
@@ -441,6 +486,15 @@ config::DigConfiguration load_dig_configuration_from_text(std::string_view user_
   c.plant.encoder_resolution_rev = b.number({"plant.encoder_resolution_rev"}, 0.0, 0.1);
   c.plant.force_sensor_noise_N = b.number({"plant.force_sensor_noise_N"}, 0.0, 1e7);
   c.plant.noise_seed = static_cast<std::uint32_t>(b.integer({"plant.noise_seed"}, 0, 4294967295LL));
+  c.plant.soil.silty_clay = bind_plant_layer(b, "silty_clay", c.soil.silty_clay);
+  c.plant.soil.lower_layer = bind_plant_layer(b, "lower_layer", c.soil.lower_layer);
+  // Only a real overlay replaces the plant's soil, so code that sets c.soil itself still gets it.
+  const auto same = [](const model::SoilLayer& a, const model::SoilLayer& b2) {
+    return a.cutting_resistance_N_m2 == b2.cutting_resistance_N_m2 &&
+           a.filling_resistance_N_m3 == b2.filling_resistance_N_m3 && a.density_kg_m3 == b2.density_kg_m3;
+  };
+  c.plant.soil.set =
+      !same(c.plant.soil.silty_clay, c.soil.silty_clay) || !same(c.plant.soil.lower_layer, c.soil.lower_layer);
 
   b.reject_unknown_keys();
   return c;

@@ -58,6 +58,8 @@ bool controller_settings(const ControllerConfig& config, control::ControllerSett
   out.gains.kv_1_s.setConstant(design.gains.kv_1_s);
   out.gains.kf = config.force_gain_kf;
   out.coriolis = config.reduced_model ? model::CoriolisModel::neglected : model::CoriolisModel::full;
+  out.law = config.law;
+  out.robust = config.robust;
   return true;
 }
 

@@ -40,6 +40,9 @@ struct RuntimeConfig {
   double status_period_s = 0.0;
   /// How long the controller waits for the plant at start-up before giving up.
   double plant_wait_timeout_s = 0.0;
+  /// The controller rehearses the whole dig on scratch state before its loop starts, so that
+  /// the first real sample pays no first-run costs (firmware/program/dig_rehearsal.hpp).
+  bool rehearse_before_loop = true;
 };
 
 struct SoilConfig {
@@ -62,9 +65,19 @@ struct ControllerConfig {
   model::JointVector force_gain_kf = model::JointVector::Zero();
   bool reduced_model = false;
   ExpectedSoil expected_soil = ExpectedSoil::silty_clay;
+  control::ControlLaw law = control::ControlLaw::paper;  ///< controller.law
+  control::RobustLawSettings robust;                     ///< [controller.robust]
 };
 
 enum class ActuatorKind { ideal, first_order };
+
+/// The soil the plant really digs in, where [plant.soil.*] makes it differ from [soil.*] (the
+/// soil the controller expects): cutting and filling resistance and density of each layer.
+struct PlantSoilLayers {
+  bool set = false;  ///< false (no overlay): the plant digs in the profile it is given, unchanged
+  model::SoilLayer silty_clay;
+  model::SoilLayer lower_layer;
+};
 
 struct PlantConfig {
   model::ExcavatorParameters model;  ///< the "true" machine
@@ -73,6 +86,7 @@ struct PlantConfig {
   double encoder_resolution_rev = 0.0;
   double force_sensor_noise_N = 0.0;
   std::uint32_t noise_seed = 0;
+  PlantSoilLayers soil;  ///< set by the configuration loader ([soil.*] overlaid with [plant.soil.*])
 };
 
 struct DigConfiguration {

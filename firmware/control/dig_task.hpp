@@ -13,10 +13,15 @@
 /// position sensor, as on the machine. On the bus a reading can arrive late or twice: a
 /// repeated reading keeps the last rate instead of reporting a false stop.
 ///
+/// With ControllerSettings::law = robust the rates (and the position used) come instead from
+/// the robust law's observer, fed with every distinct reading, and the command from
+/// RobustDigLaw::step (robust_dig_law.hpp); the measurement then holds its estimates.
+///
 /// on_subinterval(): O(1), no allocation, no OS call.
 #include <cstdint>
 
 #include "firmware/control/digging_controller.hpp"
+#include "firmware/control/robust_dig_law.hpp"
 #include "hal/io/sensor_reading.hpp"
 
 namespace excavator::control {
@@ -58,6 +63,8 @@ class DigTask {
   JointVector previous_theta_rad_ = JointVector::Zero();
   JointMeasurement measurement_;
   std::int64_t last_sample_ = -1;
+  bool robust_ = false;
+  RobustDigLaw robust_law_;
 };
 
 }  // namespace excavator::control

@@ -28,6 +28,17 @@ DiggingController::DiggingController(const model::ExcavatorParameters& nominal, 
     : nominal_(nominal), settings_(settings), limits_(model::cylinder_force_limits(nominal.hydraulics)) {}
 
 ControlOutput DiggingController::step(const TrajectorySample& desired, const JointMeasurement& measured) const {
+  return evaluate(desired, measured, nullptr, true);
+}
+
+ControlOutput DiggingController::target_with_correction(const TrajectorySample& desired,
+                                                        const JointMeasurement& measured,
+                                                        const JointVector& correction_rad_s2) const {
+  return evaluate(desired, measured, &correction_rad_s2, false);
+}
+
+ControlOutput DiggingController::evaluate(const TrajectorySample& desired, const JointMeasurement& measured,
+                                          const JointVector* correction_rad_s2, bool saturate) const {
   ControlOutput out;
   const double payload_kg = desired.expected_payload_kg;
   const model::CylinderState cyl_d = model::cylinder_state(nominal_.hydraulics, desired.theta_rad);
@@ -61,7 +72,10 @@ ControlOutput DiggingController::step(const TrajectorySample& desired, const Joi
   const JointVector load = -(jacobian.transpose() * force);
   const JointVector e = measured.theta_rad - desired.theta_rad;
   const JointVector e_dot = measured.theta_dot_rad_s - desired.theta_dot_rad_s;
-  const JointVector pd_accel = -settings_.gains.kp_1_s2.cwiseProduct(e) - settings_.gains.kv_1_s.cwiseProduct(e_dot);
+  const JointVector pd_accel =
+      correction_rad_s2 != nullptr
+          ? *correction_rad_s2
+          : JointVector(-settings_.gains.kp_1_s2.cwiseProduct(e) - settings_.gains.kv_1_s.cwiseProduct(e_dot));
   const model::JointMatrix inertia = model::inertia_matrix_D(chain, trig);
   JointVector tau_secondary = -settings_.gains.kf.cwiseProduct(load - load_d);
   tau_secondary.noalias() += inertia * pd_accel;
@@ -76,7 +90,7 @@ ControlOutput DiggingController::step(const TrajectorySample& desired, const Joi
     out.command_N.setZero();
     return out;
   }
-  out.saturated_cylinders = model::saturate_cylinder_forces(limits_, out.command_N);
+  if (saturate) out.saturated_cylinders = model::saturate_cylinder_forces(limits_, out.command_N);
   out.feedforward_torque_Nm = tau_ff;
   out.commanded_torque_Nm = cyl.moment_arm_m.cwiseProduct(out.command_N);
   out.expected_force_on_tip_N = desired.expected_force_on_tip_N;

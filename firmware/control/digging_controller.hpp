@@ -16,6 +16,7 @@
 ///
 /// step(): O(1), no allocation, no OS call; failures are statuses.
 #include "firmware/control/desired_trajectory.hpp"
+#include "firmware/control/robust_law_settings.hpp"
 #include "firmware/model/dynamics.hpp"
 #include "firmware/model/force_sensor_frame.hpp"
 #include "firmware/model/hydraulic_cylinders.hpp"
@@ -31,6 +32,8 @@ struct ControllerGains {
 struct ControllerSettings {
   ControllerGains gains;
   model::CoriolisModel coriolis = model::CoriolisModel::full;  ///< `neglected`: the reduced model
+  ControlLaw law = ControlLaw::paper;                          ///< which law DigTask runs (robust_law_settings.hpp)
+  RobustLawSettings robust;                                    ///< used when law == robust
 };
 
 /// What the controller knows of the machine at a sample.
@@ -65,9 +68,22 @@ class DiggingController {
 
   [[nodiscard]] ControlOutput step(const TrajectorySample& desired, const JointMeasurement& measured) const;
 
+  /// The robust law's use of the same structure (robust_dig_law.hpp): Eq. (10)'s PD
+  /// acceleration −Kp·e − Kv·ė replaced by `correction_rad_s2`, and `command_N` left
+  /// unsaturated (the lag compensator saturates what it finally commands); commanded_torque_Nm
+  /// is Γ(θ) times that target. Same statuses as step().
+  [[nodiscard]] ControlOutput target_with_correction(const TrajectorySample& desired, const JointMeasurement& measured,
+                                                     const JointVector& correction_rad_s2) const;
+
+  [[nodiscard]] const ControllerSettings& settings() const { return settings_; }
+
   [[nodiscard]] const model::CylinderForceLimits& force_limits() const { return limits_; }
 
  private:
+  /// Both laws' arithmetic: `correction_rad_s2` null means the paper's PD term; `saturate`.
+  [[nodiscard]] ControlOutput evaluate(const TrajectorySample& desired, const JointMeasurement& measured,
+                                       const JointVector* correction_rad_s2, bool saturate) const;
+
   const model::ExcavatorParameters& nominal_;
   ControllerSettings settings_;
   model::CylinderForceLimits limits_;

@@ -16,13 +16,14 @@
 #include "firmware/app/dig_controller_app.hpp"
 #include "firmware/config/config_file.hpp"
 #include "firmware/program/bus_setup.hpp"
+#include "firmware/program/controller_assembly.hpp"
 #include "firmware/program/controller_log_file.hpp"
 #include "firmware/program/dig_options.hpp"
+#include "firmware/program/dig_rehearsal.hpp"
 #include "firmware/program/json_writer.hpp"
 #include "firmware/program/link_counters_json.hpp"
 #include "firmware/program/loop_statistics_json.hpp"
 #include "firmware/program/program_main.hpp"
-#include "firmware/program/stroke_plan.hpp"
 #include "hal/link/controller_link.hpp"
 #include "hal/os/allocation_counter.hpp"
 #include "hal/os/monotonic_clock.hpp"
@@ -53,8 +54,10 @@ options:
   --help              this text
   --version           the version and the git revision this program was built from
 
-exit codes: 0 dig done; 2 bad option or configuration; 3 the dig ended in safe hold (a fault);
-            4 output not written; 5 the CAN interface cannot be opened.
+exit codes: 0 dig done (handed over to the plant's locked valves); 2 bad option or configuration;
+            3 the dig ended in safe hold (a fault); 4 output not written; 5 the CAN interface
+            cannot be opened; 6 stopped by SIGTERM or SIGINT (safe hold, fault stop_requested,
+            reported on the bus at the next tick, outputs written).
 )";
 
 /// The machine uname(2) reports for this process ("x86_64", "aarch64", "armv7l"; under
@@ -85,35 +88,26 @@ int main(int argc, char** argv) {
     const bool quiet = cli.flag("quiet");
 
     // --- initialisation: everything that allocates happens here -------------------------
-    const std::unique_ptr<control::DesiredTrajectory> plan = program::plan_stroke(cfg, scenario);
-    control::ControllerSettings settings;
-    if (!config::controller_settings(cfg.controller, settings)) {
-      throw config::ConfigError("controller", "invalid controller transient specification");
-    }
-    const control::DiggingController controller(cfg.nominal, settings);
-    const int per_sample = cfg.timing.subintervals_per_sample();
-    control::DigTask task(controller, *plan, per_sample, cfg.timing.subinterval_s, cfg.timing.hold_before_dig_samples);
-    const std::size_t samples = plan->samples() + static_cast<std::size_t>(cfg.timing.hold_before_dig_samples) +
-                                static_cast<std::size_t>(cfg.timing.hold_after_dig_samples) + 16;
-    std::vector<app::ControllerSampleRecord> log_storage(samples);
-    app::ControllerLog log(log_storage);
-    app::DigControllerApp dig(task, log, cfg.timing, cfg.runtime, cfg.nominal.joint_limits);
+    program::ControllerAssembly firmware(cfg, scenario);
+    app::DigControllerApp& dig = firmware.app();
+    const app::ControllerLog& log = firmware.log();
 
     const std::string& iface = options.iface;
     std::unique_ptr<hal::can::SocketCanBus> bus = program::open_bus(iface, hal::link::kControllerListensTo);
     hal::os::MonotonicClock clock;
     hal::link::ControllerLink link(*bus, clock);
     app::LoopStatistics stats;
-    app::LoopSettings loop;
-    loop.mode = mode_name == "lockstep" ? app::LoopMode::lockstep : app::LoopMode::realtime;
-    loop.subinterval_ns = static_cast<std::int64_t>(std::llround(cfg.timing.subinterval_s * 1e9));
-    loop.subintervals_per_sample = per_sample;
-    loop.lockstep_reply_timeout_ns =
-        static_cast<std::int64_t>(std::llround(cfg.runtime.lockstep_reply_timeout_s * 1e9));
-    // Safety net: waiting for the plant, the hold, the plan, the hold after it, and as much again.
-    loop.max_ticks =
-        2 * (static_cast<std::uint64_t>(samples) * static_cast<std::uint64_t>(per_sample) +
-             static_cast<std::uint64_t>(std::llround(cfg.runtime.plant_wait_timeout_s / cfg.timing.subinterval_s)));
+    const app::LoopSettings loop =
+        firmware.loop_settings(mode_name == "lockstep" ? app::LoopMode::lockstep : app::LoopMode::realtime);
+
+    // The rehearsal first, at the default priority: under an emulator it takes a while.
+    program::RehearsalReport rehearsal;
+    std::int64_t rehearsal_ns = 0;
+    if (cfg.runtime.rehearse_before_loop) {
+      const std::int64_t before_ns = clock.now_ns();
+      rehearsal = program::rehearse_dig(firmware.controller(), firmware.plan(), cfg);
+      rehearsal_ns = clock.now_ns() - before_ns;
+    }
 
     const hal::os::RealtimeSetupReport rt = hal::os::prepare_realtime_process(fifo_priority);
     if (!rt.warnings.empty()) std::cerr << "excavator-controller: warning: " << rt.warnings;
@@ -122,10 +116,10 @@ int main(int argc, char** argv) {
     // --- the loop: no allocation from here to its end ------------------------------------
     dig.start();
     const std::uint64_t allocations_before = hal::os::heap_allocations();
-    const std::uint64_t ticks = app::run_control_loop(loop, clock, link, dig, stats);
+    const std::uint64_t ticks = app::run_control_loop(loop, clock, link, dig, stats, &hal::os::g_stop_requested);
     const std::uint64_t allocations_after = hal::os::heap_allocations();
 
-    const bool done = dig.state() == hal::io::ControllerState::done && dig.finished();
+    const bool done = dig.completed();
     if (!quiet) {
       std::cout << "excavator-controller: " << ticks << " ticks, state " << hal::io::to_string(dig.state())
                 << ", fault " << hal::io::to_string(dig.fault()) << ", rejected frames " << link.rejections().total()
@@ -146,6 +140,8 @@ int main(int argc, char** argv) {
       json.key("last_complete_sensor_tick").integer(dig.last_complete_tick());
       json.key("fault_catch_up_ticks").integer(dig.fault_catch_up_ticks());
       json.key("hold_start_tick").integer(dig.hold_start_tick());
+      json.key("handover_tick").integer(dig.handover_tick());
+      json.key("handover_confirmed").boolean(dig.handover_confirmed());
       json.key("heap_allocations_in_loop").integer(allocations_after - allocations_before);
       json.key("allocations_counted").boolean(hal::os::heap_allocations_counted());
       json.key("memory_locked").boolean(rt.memory_locked);
@@ -153,11 +149,19 @@ int main(int argc, char** argv) {
       json.key("log_dropped").integer(log.dropped());
       program::write_link_counters(json, rj, link.sends());
       json.key("frames_refused_by_bus").integer(link.sends().bus_refused);
+      json.key("rehearsal").begin_object();
+      json.key("ran").boolean(rehearsal.ran);
+      json.key("ticks").integer(rehearsal.ticks);
+      json.key("commands").integer(rehearsal.commands);
+      json.key("final_state").string(rehearsal.ran ? hal::io::to_string(rehearsal.final_state) : "none");
+      json.key("wall_s").number(static_cast<double>(rehearsal_ns) * 1e-9);
+      json.end_object();
       json.key("loop");
       program::write_loop_statistics(json, stats);
       json.end_object();
       program::write_json_file(std::filesystem::path(*out) / "controller.json", json);
     }
-    return done ? 0 : 3;
+    if (done) return 0;
+    return dig.fault() == hal::io::FaultCode::stop_requested ? 6 : 3;
   });
 }

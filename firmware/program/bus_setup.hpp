@@ -18,6 +18,10 @@ class BusUnavailable : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The receive filter of a node listening to `blocks`: every identifier in them. Throws
+/// BusUnavailable (an internal error) for a block beyond the 11-bit identifiers.
+[[nodiscard]] hal::can::IdFilter listening_filter(std::span<const hal::link::IdBlock> blocks);
+
 /// Opens `iface` listening to `blocks`. Throws BusUnavailable with the backend's message.
 [[nodiscard]] std::unique_ptr<hal::can::SocketCanBus> open_bus(const std::string& iface,
                                                                std::span<const hal::link::IdBlock> blocks);

@@ -37,8 +37,9 @@ constexpr std::int64_t kSubinterval_ns = 1 * kMs;     // [timing] subinterval_s 
 constexpr int kPerSample = 10;                        // sample_period_s 0.01 / 0.001
 constexpr std::int64_t kReplyTimeout_ns = 200 * kMs;  // [runtime] lockstep_reply_timeout_s = 0.20
 // A whole dig with the plant there from tick 0: hold 10 samples, plan 200, end hold 10; the
-// app finishes at tick (10 + 200 − 1 + 10)·10 = 2190, so the loop runs ticks 0..2190.
-constexpr std::uint64_t kDigTicks = 2191;
+// app hands over at tick (10 + 200 − 1 + 10)·10 = 2190 (finished) and ends at tick 2191, which
+// reads the fake plant's locked answer, so the loop runs ticks 0..2191.
+constexpr std::uint64_t kDigTicks = 2192;
 
 LoopSettings settings(LoopMode mode, std::uint64_t max_ticks) {
   LoopSettings s;
@@ -68,9 +69,9 @@ class ControlLoopTest : public ::testing::Test {
     ASSERT_EQ(rig_->plan().samples(), 200U);
   }
 
-  std::uint64_t run(LoopMode mode, std::uint64_t max_ticks) {
+  std::uint64_t run(LoopMode mode, std::uint64_t max_ticks, const volatile std::sig_atomic_t* stop = nullptr) {
     rig_->app().start();
-    return run_control_loop(settings(mode, max_ticks), clock_, io_, rig_->app(), stats_);
+    return run_control_loop(settings(mode, max_ticks), clock_, io_, rig_->app(), stats_, stop);
   }
 
   std::vector<std::uint64_t> command_ticks() const {
@@ -202,15 +203,34 @@ TEST_F(ControlLoopTest, RealTimeRunsAWholeDigAndEndsWhenTheAppFinishes) {
   const std::uint64_t ticks = run(LoopMode::realtime, 100'000);
   EXPECT_EQ(ticks, kDigTicks);
   EXPECT_EQ(stats_.ticks, kDigTicks);
-  EXPECT_EQ(rig_->app().state(), ControllerState::done);
-  EXPECT_TRUE(rig_->app().finished());
+  EXPECT_EQ(rig_->app().state(), ControllerState::finished);
+  EXPECT_TRUE(rig_->app().completed());
   EXPECT_EQ(io_.commands().size(), 220U);
   EXPECT_EQ(stats_.compute_us.count(), 220U);
   EXPECT_EQ(stats_.subinterval_overruns, 0U);
   EXPECT_EQ(stats_.sample_deadline_misses, 0U);
   EXPECT_EQ(clock_.peek_ns(), kT0 + static_cast<std::int64_t>(kDigTicks) * kMs)
-      << "the last tick is due at kT0 + 2191 ms";
+      << "the last tick is due at kT0 + 2192 ms";
 }
+
+class ControlLoopStopTest : public ControlLoopTest, public ::testing::WithParamInterface<LoopMode> {};
+
+TEST_P(ControlLoopStopTest, AStopRequestEndsTheLoopAtItsNextTickWithItsStatusOnTheBus) {
+  volatile std::sig_atomic_t stop = 1;  // as SIGTERM before the first tick leaves it
+  EXPECT_EQ(run(GetParam(), 100'000, &stop), 1U) << "one tick";
+  EXPECT_EQ(rig_->app().state(), ControllerState::safe_hold);
+  EXPECT_EQ(rig_->app().fault(), FaultCode::stop_requested);
+  EXPECT_TRUE(io_.commands().empty());
+  EXPECT_TRUE(io_.syncs().empty()) << "no SYNC: a stopping controller asks the plant for nothing";
+  EXPECT_TRUE(io_.set_requests().empty()) << "and waits for nothing";
+  ASSERT_FALSE(io_.statuses().empty());
+  EXPECT_EQ(io_.statuses().back().report.fault, FaultCode::stop_requested);
+}
+
+INSTANTIATE_TEST_SUITE_P(BothModes, ControlLoopStopTest, ::testing::Values(LoopMode::realtime, LoopMode::lockstep),
+                         [](const ::testing::TestParamInfo<LoopMode>& mode) {
+                           return mode.param == LoopMode::realtime ? "realtime" : "lockstep";
+                         });
 
 // --- lockstep ------------------------------------------------------------------------------------
 
@@ -218,17 +238,19 @@ TEST_F(ControlLoopTest, LockstepSendsSyncBeforeEachWaitAndEachCommandBeforeTheNe
   // Each set arrives 0.1 ms after it was waited for. Tick 0 asks for the initial state with
   // SYNC(0), takes set 0 (the plant appears: hold) and sends the command of sample 0. Every
   // later sample period is asked for at once, after its previous command: SYNC(1..10),
-  // SYNC(11..20), …, SYNC(2181..2190).
+  // SYNC(11..20), …, SYNC(2181..2190), and with the hand-over SYNC(2191..2200), of which
+  // set 2191 carries the plant's locked answer.
   io_.set_round_trip_ns(100 * kUs);
   const std::uint64_t ticks = run(LoopMode::lockstep, 100'000);
   ASSERT_EQ(ticks, kDigTicks);
-  EXPECT_EQ(rig_->app().state(), ControllerState::done);
+  EXPECT_EQ(rig_->app().state(), ControllerState::finished);
+  EXPECT_TRUE(rig_->app().handover_confirmed());
 
   const auto& syncs = io_.syncs();
-  ASSERT_EQ(syncs.size(), 220U);
+  ASSERT_EQ(syncs.size(), 221U);
   EXPECT_EQ(syncs[0].first_tick, 0U);
   EXPECT_EQ(syncs[0].last_tick, 0U);
-  for (std::uint32_t m = 0; m < 219; ++m) {
+  for (std::uint32_t m = 0; m < 220; ++m) {
     EXPECT_EQ(syncs[m + 1].first_tick, 10 * m + 1) << "burst " << m + 1;
     EXPECT_EQ(syncs[m + 1].last_tick, 10 * m + 10) << "burst " << m + 1;
   }
@@ -247,7 +269,7 @@ TEST_F(ControlLoopTest, LockstepSendsSyncBeforeEachWaitAndEachCommandBeforeTheNe
   const std::vector<std::size_t> waits = trace_.positions(PortCall::read_sensor_set);
   ASSERT_EQ(commands.size(), 220U);
   EXPECT_LT(bursts[0], waits[0]) << "SYNC(0) before the wait for set 0";
-  for (std::size_t m = 0; m < 219; ++m) {
+  for (std::size_t m = 0; m < 220; ++m) {
     EXPECT_LT(commands[m], bursts[m + 1]) << "the command of sample " << m << " before SYNC(" << 10 * m + 1 << ")";
     EXPECT_EQ(e[bursts[m + 1]].first, 10 * m + 1);
     EXPECT_LT(bursts[m + 1], waits[10 * m + 1]);
@@ -317,7 +339,7 @@ TEST_F(ControlLoopTest, LockstepTakesTheNextSetAfterASkippedOne) {
   ASSERT_EQ(requests.size(), kDigTicks);
   for (std::size_t k = 0; k < requests.size(); ++k) ASSERT_EQ(requests[k].subinterval, k);
   EXPECT_EQ(requests[45].answer, hal::io::SensorSetStatus::skipped);
-  EXPECT_EQ(io_.syncs().size(), 220U) << "no SYNC is repeated for the skipped set";
+  EXPECT_EQ(io_.syncs().size(), 221U) << "no SYNC is repeated for the skipped set";
   EXPECT_EQ(io_.unrequested_set_waits(), 0U);
 }
 

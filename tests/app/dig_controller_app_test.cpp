@@ -138,6 +138,7 @@ TEST_F(DigControllerAppTest, AHealthyScriptRunsBootWaitForPlantHoldDigDone) {
 
   EXPECT_EQ(app().state(), ControllerState::boot);
   EXPECT_EQ(app().status(0).state, ControllerState::boot);
+  // The fake plant answers the hand-over: from the read after `finished` it reports locked.
   app().start();
   EXPECT_EQ(app().state(), ControllerState::wait_for_plant);
   run_through(kAppears + kFinishTaskTick + 50);
@@ -145,11 +146,16 @@ TEST_F(DigControllerAppTest, AHealthyScriptRunsBootWaitForPlantHoldDigDone) {
   using Change = std::pair<std::uint64_t, ControllerState>;
   const std::vector<Change> expected{{0, ControllerState::wait_for_plant},
                                      {kAppears, ControllerState::hold},
-                                     {kAppears + kDigStartTaskTick, ControllerState::dig},  // 105
-                                     {kAppears + kDoneTaskTick, ControllerState::done}};    // 2095
+                                     {kAppears + kDigStartTaskTick, ControllerState::dig},      // 105
+                                     {kAppears + kDoneTaskTick, ControllerState::done},         // 2095
+                                     {kAppears + kFinishTaskTick, ControllerState::finished}};  // 2195
   EXPECT_EQ(transitions(), expected);
   EXPECT_TRUE(app().finished());
-  EXPECT_EQ(tick_, 2196U) << "the last tick is 5 + 2190 = 2195, where the end pose has been held 0.10 s";
+  EXPECT_TRUE(app().completed());
+  EXPECT_TRUE(app().handover_confirmed());
+  EXPECT_EQ(app().handover_tick(), kAppears + kFinishTaskTick);
+  EXPECT_EQ(tick_, 2197U) << "the end pose has been held 0.10 s at tick 5 + 2190 = 2195, and the plant's "
+                             "locked answer is read at the next tick";
   EXPECT_EQ(app().fault(), FaultCode::none);
   EXPECT_EQ(app().hold_start_tick(), kAppears);
 
@@ -180,11 +186,13 @@ TEST_F(DigControllerAppTest, StatusFramesGoAtTheConfiguredPeriodAndAtOnceOnAChan
 
   // Tick 0: the first status (wait_for_plant). Tick 30: hold, at once. Then every 100 ticks
   // from 30: 130 (dig begins there too), 230, …, 2030. Tick 30 + 2090 = 2120: done, at once
-  // (90 ticks after the last one), and the period restarts there: 2220, the finishing tick.
+  // (90 ticks after the last one). Tick 2220: finished, at once (the hand-over), and 2221, the
+  // tick that reads the plant's locked answer and ends.
   std::vector<std::uint64_t> expected{0, 30};
   for (std::uint64_t t = 130; t <= 2030; t += kStatusPeriodTicks) expected.push_back(t);
   expected.push_back(2120);
   expected.push_back(2220);
+  expected.push_back(2221);
   EXPECT_EQ(status_ticks(), expected);
 
   const auto& statuses = io_.statuses();
@@ -192,9 +200,82 @@ TEST_F(DigControllerAppTest, StatusFramesGoAtTheConfiguredPeriodAndAtOnceOnAChan
   EXPECT_EQ(statuses[0].report.state, ControllerState::wait_for_plant);
   EXPECT_EQ(statuses[1].report.state, ControllerState::hold);
   EXPECT_EQ(statuses[2].report.state, ControllerState::dig);
-  EXPECT_EQ(statuses[statuses.size() - 2].report.state, ControllerState::done);
-  EXPECT_EQ(statuses.back().report.state, ControllerState::done);
+  EXPECT_EQ(statuses[statuses.size() - 3].report.state, ControllerState::done);
+  EXPECT_EQ(statuses[statuses.size() - 2].report.state, ControllerState::finished);
+  EXPECT_EQ(statuses.back().report.state, ControllerState::finished);
   for (const auto& s : statuses) EXPECT_EQ(s.report.fault, FaultCode::none);
+}
+
+TEST_F(DigControllerAppTest, AnUnansweredHandOverKeepsCommandingTheEndPoseForThreeHeartbeatsThenEnds) {
+  // The plant never reports locked, and stops sending altogether 20 ticks into the hand-over:
+  // neither is a fault now. The end pose stays commanded (not logged) until 3 x 100 ticks.
+  constexpr std::uint64_t kFinished = kFinishTaskTick;  // the plant is there from tick 0
+  io_.answer_handover(false);
+  io_.script_reads(kFinished + 20, kFinished + 400, SensorTraffic::silence());
+  app().start();
+  run_through(kFinished + 400);
+
+  EXPECT_TRUE(app().finished());
+  EXPECT_TRUE(app().completed());
+  EXPECT_FALSE(app().handover_confirmed());
+  EXPECT_EQ(app().fault(), FaultCode::none);
+  EXPECT_EQ(app().handover_tick(), kFinished);
+  EXPECT_EQ(tick_, kFinished + 301) << "ends at the tick 3 heartbeats (300 ticks) after `finished`";
+  // The samples after `finished` (2200 .. 2480; the ending tick 2490 commands nothing) are
+  // still commanded, with the end pose's command, but the log keeps the dig's 220.
+  const std::vector<std::uint64_t> ticks = command_ticks();
+  EXPECT_EQ(ticks, every_sample_tick(0, kFinished + 290));
+  ASSERT_GE(io_.commands().size(), 222U);
+  EXPECT_EQ(io_.commands()[221].command_N, io_.commands()[220].command_N) << "the end pose, held";
+  EXPECT_EQ(rig_->log().records().size(), 220U);
+}
+
+TEST_F(DigControllerAppTest, TheHandOverStillLatchesARealFault) {
+  constexpr std::uint64_t kFinished = kFinishTaskTick;
+  SensorTraffic bad = SensorTraffic::healthy();
+  bad.value_out_of_range = true;
+  io_.answer_handover(false);
+  io_.script_reads(kFinished + 5, kFinished + 5, bad);
+  app().start();
+  run_through(kFinished + 400);
+  EXPECT_EQ(app().state(), ControllerState::safe_hold);
+  EXPECT_EQ(app().fault(), FaultCode::value_out_of_range);
+  EXPECT_EQ(app().fault_tick(), kFinished + 5);
+  EXPECT_FALSE(app().completed());
+}
+
+TEST_F(DigControllerAppTest, AStopRequestMidDigLatchesStopRequestedAndFinishesAtTheNextTick) {
+  app().start();
+  run_through(500);  // digging
+  ASSERT_EQ(app().state(), ControllerState::dig);
+  const std::size_t commands = io_.commands().size();
+  const std::size_t statuses = io_.statuses().size();
+  app().request_stop();
+  const TickActions actions = run_tick();  // tick 501
+  EXPECT_FALSE(actions.send_command);
+  EXPECT_TRUE(actions.send_status);
+  EXPECT_TRUE(app().finished());
+  EXPECT_FALSE(app().completed());
+  EXPECT_EQ(app().state(), ControllerState::safe_hold);
+  EXPECT_EQ(app().fault(), FaultCode::stop_requested);
+  EXPECT_EQ(app().fault_tick(), 501U);
+  EXPECT_EQ(io_.commands().size(), commands);
+  ASSERT_EQ(io_.statuses().size(), statuses + 1);
+  EXPECT_EQ(io_.statuses().back().report.state, ControllerState::safe_hold);
+  EXPECT_EQ(io_.statuses().back().report.fault, FaultCode::stop_requested);
+}
+
+TEST_F(DigControllerAppTest, AStopAfterAFaultKeepsTheFirstFault) {
+  SensorTraffic bad = SensorTraffic::healthy();
+  bad.value_out_of_range = true;
+  io_.script_read(300, bad);
+  app().start();
+  run_through(310);
+  ASSERT_EQ(app().fault(), FaultCode::value_out_of_range);
+  app().request_stop();
+  run_tick();
+  EXPECT_TRUE(app().finished()) << "the stop does not wait out the three heartbeats";
+  EXPECT_EQ(app().fault(), FaultCode::value_out_of_range) << "the first fault stays the one reported";
 }
 
 TEST_F(DigControllerAppTest, SensorTimeoutAfterExactlyThreeOnScheduleTicksWithoutACompleteSet) {

@@ -19,7 +19,7 @@ set_tests_properties(architecture_layers architecture_layers_catch_upward_includ
 #
 # The set that `nm -u` of the Release archive shows today (GCC 12, x86-64):
 set(firmware_libm_symbols
-  acos atan2 cos fmod llround log lround pow round sin sincos sqrt)
+  acos atan2 cos exp fmod llround log lround pow round sin sincos sqrt)
 set(firmware_allowed_symbols
   ${firmware_libm_symbols}
   # GCC may emit these for aggregate copies and zero-initialisation even at -ffreestanding.

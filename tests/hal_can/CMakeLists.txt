@@ -1,7 +1,7 @@
 # Tests of hal/can.
 #
-# Unit tests (label unit) run anywhere: the virtual bus, the fault-injecting decorator, error
-# accounting and the candump log format.
+# Unit tests (label unit) run anywhere: the virtual and scripted buses, the fault-injecting
+# decorator, error accounting and the candump log format.
 excavator_add_gtest(test_hal_can
   SOURCES
     test_bus_health.cpp
@@ -10,6 +10,7 @@ excavator_add_gtest(test_hal_can
     test_fault_injecting_bus.cpp
     test_frame_ring.cpp
     test_id_filter.cpp
+    test_scripted_bus.cpp
     test_virtual_bus.cpp
   LIBS excavator_can excavator_allocation_counter
   LABELS unit)

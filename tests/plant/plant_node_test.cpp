@@ -220,6 +220,68 @@ TEST_F(PlantNodeTest, ALockAfterTheControllerSaidDoneEndsAsDigComplete) {
   EXPECT_EQ(machine_->steps(), 338U);
 }
 
+TEST_F(PlantNodeTest, TheControllersHandOverLocksAtOnceWithoutAFaultAndEnds) {
+  io_.script_drain(0, PlantTraffic::command(kZeroCommand));
+  io_.script_drain(10, PlantTraffic::command(kZeroCommand));
+  PlantTraffic finished = PlantTraffic::command(kZeroCommand);
+  finished.controller_status = ControllerState::finished;
+  io_.script_drain(20, finished);
+  const PlantRunReport report = run(PlantMode::realtime, 10'000);
+  EXPECT_EQ(report.lock_step, 20U) << "in the pass of drain 20, before step 21";
+  EXPECT_EQ(report.lock_reason, FaultCode::none);
+  EXPECT_EQ(report.exit, PlantExit::dig_complete);
+  EXPECT_EQ(machine_->steps(), 21U) << "that pass's step is the last: the run ends after its frames";
+  const test_support::SentPlantStatus* locked = first_status(PlantState::locked);
+  ASSERT_NE(locked, nullptr);
+  EXPECT_EQ(locked->report.fault, FaultCode::none);
+  EXPECT_EQ(locked->drains_before, 21U) << "the confirmation goes out in the same pass";
+}
+
+TEST_F(PlantNodeTest, LockstepAnswersTheHandOverBurstThenEnds) {
+  io_.script_drain(0, PlantTraffic::sync_burst(1, 0));
+  PlantTraffic first = PlantTraffic::sync_burst(10, 10);
+  first.command_N = kZeroCommand;
+  io_.script_drain(1, first);
+  PlantTraffic finished = PlantTraffic::sync_burst(10, 20);
+  finished.command_N = kZeroCommand;
+  finished.controller_status = ControllerState::finished;
+  io_.script_drain(2, finished);
+  const PlantRunReport report = run(PlantMode::lockstep, 10'000);
+  EXPECT_EQ(report.exit, PlantExit::dig_complete);
+  EXPECT_EQ(report.lock_reason, FaultCode::none);
+  EXPECT_EQ(report.lock_step, 10U) << "locked before the burst's steps";
+  EXPECT_EQ(machine_->steps(), 20U) << "the burst is still answered, so the controller reads its sets";
+  EXPECT_EQ(published(), count_up(0, 20));
+  EXPECT_EQ(io_.waits(), 3U) << "no wait after the hand-over";
+  const test_support::SentPlantStatus* locked = first_status(PlantState::locked);
+  ASSERT_NE(locked, nullptr);
+  EXPECT_EQ(locked->drains_before, 3U);
+}
+
+class PlantNodeStopTest : public PlantNodeTest, public ::testing::WithParamInterface<PlantMode> {};
+
+TEST_P(PlantNodeStopTest, AStopRequestClosesTheValvesAndReportsItBeforeTheEnd) {
+  io_.script_drain(0, PlantTraffic::sync_burst(1, 0));
+  PlantTraffic command = PlantTraffic::sync_burst(10, 10);
+  command.command_N = kZeroCommand;
+  io_.script_drain(1, command);
+  PlantTraffic more = PlantTraffic::sync_burst(10, 20);
+  more.command_N = kZeroCommand;
+  io_.script_drain(2, more);
+  io_.stop_after(3, &stop_);  // SIGTERM while running, before any silence could lock
+  const PlantRunReport report = run(GetParam(), 10'000);
+  EXPECT_EQ(report.exit, PlantExit::stopped);
+  EXPECT_EQ(report.lock_reason, FaultCode::stop_requested);
+  ASSERT_FALSE(io_.statuses().empty());
+  EXPECT_EQ(io_.statuses().back().report.state, PlantState::locked);
+  EXPECT_EQ(io_.statuses().back().report.fault, FaultCode::stop_requested);
+}
+
+INSTANTIATE_TEST_SUITE_P(BothModes, PlantNodeStopTest, ::testing::Values(PlantMode::realtime, PlantMode::lockstep),
+                         [](const ::testing::TestParamInfo<PlantMode>& mode) {
+                           return mode.param == PlantMode::realtime ? "realtime" : "lockstep";
+                         });
+
 TEST_F(PlantNodeTest, StopsAtMaxStepsOrWhenAskedTo) {
   io_.script_drain(0, PlantTraffic::command(kZeroCommand));
   EXPECT_EQ(run(PlantMode::realtime, 7).exit, PlantExit::max_steps);

@@ -6,6 +6,14 @@ excavator_add_gtest(scenario_tests
   LIBS excavator_simulation excavator_config_file
   LABELS scenario)
 
+# The second control law under every condition at once (config/studies/robust_combined_*), and
+# the paper's law pinned to its recorded figures.
+excavator_add_gtest(scenario_control_laws_test
+  SOURCES default_dig.cpp simulated_dig.cpp robust_law_test.cpp paper_law_figures_test.cpp
+  LIBS excavator_simulation excavator_config_file
+  LABELS scenario)
+target_compile_definitions(scenario_control_laws_test PRIVATE EXCAVATOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # Zero heap allocations over a dig: the counter replaces operator new and malloc in this binary.
 excavator_add_gtest(scenario_zero_heap_allocations_test
   SOURCES default_dig.cpp simulated_dig.cpp dig_loop.cpp zero_heap_allocations_test.cpp

@@ -63,5 +63,24 @@ TEST_P(EigenNoMalloc, FullDigRunsWithEigensHeapForbidden) {
 
 INSTANTIATE_TEST_SUITE_P(DefaultExcavator, EigenNoMalloc, ::testing::ValuesIn(every_case()), DigCaseName());
 
+TEST(EigenNoMalloc, RobustLawDigOnALaggingNoisyMachineRunsWithEigensHeapForbidden) {
+  // The second control law (its observer, lag inverse and sampled-data gains) in the loop.
+  config::DigConfiguration cfg = default_configuration();
+  cfg.controller.law = control::ControlLaw::robust;
+  cfg.plant.actuator = config::ActuatorKind::first_order;
+  cfg.plant.actuator_time_constant_s = 0.010;
+  cfg.plant.encoder_resolution_rev = 1.52587890625e-05;
+  cfg.plant.force_sensor_noise_N = 1000.0;
+  DigLoop loop(cfg, config::Scenario::bilayered);
+  DigLoopOutcome outcome;
+  {
+    const EigenHeapForbidden forbidden;
+    outcome = loop.run();
+  }
+  EXPECT_EQ(outcome.plan_samples_commanded, 200U);
+  EXPECT_EQ(outcome.fault_samples, 0U);
+  EXPECT_GT(outcome.soil_volume_m3, 0.0);
+}
+
 }  // namespace
 }  // namespace excavator::scenario_tests

@@ -60,7 +60,7 @@ void ScriptedControllerIo::apply(const SensorTraffic& traffic, std::int64_t sour
   state_.lost_frames += traffic.lost;
   if (traffic.plant_status) {
     state_.plant_status_seen = true;
-    state_.plant_state = *traffic.plant_status;
+    state_.plant_state = answer_handover_ && handover_asked_ ? hal::io::PlantState::locked : *traffic.plant_status;
   }
   state_.bus_off = traffic.bus_off;
   out = state_;
@@ -123,6 +123,7 @@ void ScriptedControllerIo::send_syncs(std::uint32_t first_tick, std::uint32_t la
 void ScriptedControllerIo::send_status(const hal::io::ControllerStatusReport& status) {
   trace_.add(PortCall::send_status, clock_.peek_ns());
   statuses_.push_back({status, clock_.peek_ns(), reads_});
+  if (status.state == hal::io::ControllerState::finished) handover_asked_ = true;
 }
 
 }  // namespace excavator::test_support

@@ -108,6 +108,10 @@ class ScriptedControllerIo final : public hal::io::ControllerIo {
   void script_reads(std::uint64_t first, std::uint64_t last, const SensorTraffic& traffic);
   /// The values later complete sets carry.
   void set_reading(const hal::io::SensorReading& reading) { reading_ = reading; }
+  /// Like excavator-plant, the fake answers the hand-over at the end of a dig: once the
+  /// controller's status said `finished`, every later read that carries a plant status says
+  /// `locked`. On by default; off for a plant that never answers.
+  void answer_handover(bool answer) { answer_handover_ = answer; }
   /// Each read_sensors() call takes this long (the clock moves on after the read).
   void set_read_cost_ns(std::int64_t cost_ns) { read_cost_ns_ = cost_ns; }
 
@@ -146,6 +150,8 @@ class ScriptedControllerIo final : public hal::io::ControllerIo {
   std::map<std::uint64_t, SetAnswer> by_call_;
   std::int64_t read_cost_ns_ = 0;
   std::int64_t round_trip_ns_ = 0;
+  bool answer_handover_ = true;
+  bool handover_asked_ = false;    // a status said `finished`
   hal::io::SensorSnapshot state_;  // what persists between reads, as in the link
   std::uint64_t reads_ = 0;        // both kinds
   std::uint64_t realtime_reads_ = 0;

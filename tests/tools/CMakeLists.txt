@@ -8,6 +8,14 @@ set_tests_properties(tools_plot PROPERTIES
   LABELS "tools"
   TIMEOUT 600)
 
+# tools/robustness-study over the whole grid, on this build's excavator-sim (one run at a time).
+add_test(NAME tools_robustness_study
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_robustness_study.py)
+set_tests_properties(tools_robustness_study PROPERTIES
+  ENVIRONMENT "ROBUSTNESS_STUDY=${CMAKE_SOURCE_DIR}/tools/robustness-study;EXCAVATOR_BIN=$<TARGET_FILE_DIR:excavator-sim>"
+  LABELS "tools"
+  TIMEOUT 600)
+
 # The command-line programs as a user runs them: options, exit codes, configuration diagnostics,
 # the files --out writes and the printed table (each program by its built path).
 add_test(NAME tools_excavator_sim_cli

@@ -88,15 +88,7 @@ std::string where(const StreamFrame* f, const std::string& source) {
 
 /// One value of a frame for the signal table: the decoded signal, or the frame's text.
 std::string value_text(const StreamFrame* f, std::size_t signal) {
-  if (f == nullptr) return "-";
-  const AnalysedFrame& analysed = f->analysed;
-  if (analysed.message == nullptr || !analysed.decoded) return "-";
-  const hal::protocol::SignalInfo& info = analysed.message->signals[signal];
-  std::string text = analysed.decoded->value_names[signal].empty()
-                         ? physical_text(info, analysed.decoded->physical[signal])
-                         : std::string(analysed.decoded->value_names[signal]);
-  if (!info.unit.empty()) text.append(" ").append(info.unit);
-  return text;
+  return f == nullptr ? std::string("-") : signal_value_text(f->analysed, signal);
 }
 
 void print_row(std::ostream& out, const std::string& name, const std::string& a, const std::string& b,

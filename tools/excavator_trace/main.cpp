@@ -10,8 +10,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "firmware/program/dig_options.hpp"
 #include "firmware/program/program_main.hpp"
 #include "tools/excavator_trace/id_selection.hpp"
+#include "tools/excavator_trace/replay_command.hpp"
 #include "tools/excavator_trace/trace_commands.hpp"
 #include "tools/excavator_trace/trace_reader.hpp"
 
@@ -23,6 +25,8 @@ constexpr const char* kUsage = R"(usage: excavator-trace decode LOG [--csv] [--i
        excavator-trace log LOG [--id IDS]
        excavator-trace cut LOG [--from S] [--to S] [--out OUT] [--id IDS]
        excavator-trace diff A B [--id IDS]
+       excavator-trace replay LOG --node controller|plant [--scenario NAME] [--config FILE]
+                       [--reduced-model] [--out DIR]
 
 Reads LOG, a CAN bus log in the can-utils candump log format ("(1700000000.000000) vcan0
 100#58A58661793E1900", what candump -l/-L/-x, tools/dig, excavator-bus-recorder and
@@ -78,6 +82,27 @@ diff     compares logs A and B per message stream: each identifier's (and kind's
          marking what differs (exit 1). Two lockstep digs may differ in how often the
          controller asked for the initial state (SYNC(0) again after each reply timeout, until
          the plant answers: docs/RUNTIME.md); that shows as a difference of the 0x080 stream.
+replay   feeds one node of the dig, the controller or the plant, everything the other side
+         sent in LOG, in the recorded order, and runs it in virtual time (no bus, no sleeping:
+         the firmware's loop behind its ControllerLink, or excavator-plant's PlantNode behind
+         its PlantLink, as the programs build them). Every frame the node sends is compared
+         with the recorded one per message stream, bit for bit, as diff does. Lockstep traces
+         (with SYNC frames) replay exactly; a real-time trace is replayed on its recorded times
+         and the share of frames reproduced is reported (docs/TRACES.md says why it may be
+         below 100 %). Frames with the node's identifiers that it cannot have sent (bad CRC,
+         an alive counter that does not step) are left out, as from a third node. Prints the
+         account and, for a mismatch, the first difference in time decoded signal by signal,
+         recorded against replayed (exit 1).
+  --node NODE      controller or plant (required)
+  --scenario NAME  the dig's scenario, as the programs take it: homogeneous (default),
+                   bilayered, free
+  --config FILE    TOML overlaid on the built-in config/default.toml, as the programs take it
+  --reduced-model  the controller's model without Coriolis/centripetal terms (--node controller)
+  --out DIR        also write DIR/replayed.log (the node's frames, candump format, each at the
+                   time of the recorded frame it is compared with) and DIR/replay.json
+                   (frames_compared, mismatches, share_reproduced, per stream counts, and
+                   first_mismatch: null or {t, id, message, frame_in_stream, line, recorded,
+                   replayed, signals: {name: [recorded, replayed]}})
 
 options:
   --id IDS   only these identifiers: hexadecimal, comma separated (--id 0x181,182); error
@@ -86,9 +111,11 @@ options:
   --help     this text
   --version  the version and the git revision this program was built from
 
-exit codes: 0 done (diff: equal); 1 diff: the logs differ; 2 bad usage, or a malformed line
-            in LOG (the message says "LOG:LINE: column C: reason"); 4 LOG cannot be read or
-            OUT cannot be written.
+exit codes: 0 done (diff, replay: equal); 1 diff: the logs differ, replay: a frame differs;
+            2 bad usage, a bad --config, or a malformed line in LOG (the message says
+            "LOG:LINE: column C: reason"; replay then replays nothing), or a LOG replay cannot
+            use (no frame of either node, mode not told); 4 LOG cannot be read or OUT cannot
+            be written.
 )";
 
 void require_only(const excavator::program::CommandLine& cli, const std::string& command, const std::string& flag,
@@ -150,19 +177,47 @@ int run_cut(const excavator::program::CommandLine& cli, excavator::trace::TraceR
   return excavator::program::kExitDone;
 }
 
+/// The options of `replay`, checked before the log is read.
+excavator::trace::ReplayOptions replay_options(const excavator::program::CommandLine& cli) {
+  using excavator::program::UsageError;
+  excavator::trace::ReplayOptions options;
+  const auto node = cli.value("node");
+  if (!node) throw UsageError("replay needs --node controller or --node plant");
+  if (*node == "controller") {
+    options.node = excavator::trace::ReplayNode::controller;
+  } else if (*node == "plant") {
+    options.node = excavator::trace::ReplayNode::plant;
+  } else {
+    throw UsageError("--node must be controller or plant (got '" + *node + "')");
+  }
+  options.scenario = excavator::program::scenario_option(cli);
+  options.config_file = excavator::program::config_option(cli);
+  options.reduced_model = cli.flag("reduced-model");
+  if (options.reduced_model && options.node != excavator::trace::ReplayNode::controller) {
+    throw UsageError("--reduced-model applies to --node controller only (the plant's model is [plant.model])");
+  }
+  if (const auto out = cli.value("out")) options.out_dir = *out;
+  return options;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace excavator;
-  const program::ProgramInfo info{"excavator-trace", kUsage, {"id", "from", "to", "out"}, {"csv", "json"}};
+  const program::ProgramInfo info{"excavator-trace",
+                                  kUsage,
+                                  {"id", "from", "to", "out", "node", "scenario", "config"},
+                                  {"csv", "json", "reduced-model"}};
   std::ios::sync_with_stdio(false);  // large logs: no per-character sync with C stdio
   return program::run_program(info, argc, argv, [&info](const program::CommandLine& cli) {
     const auto& args = cli.positional();
-    if (args.empty()) throw program::UsageError("a command is required: decode, frames, stats, log, cut or diff");
+    if (args.empty()) {
+      throw program::UsageError("a command is required: decode, frames, stats, log, cut, diff or replay");
+    }
     const std::string& command = args[0];
     if (command != "decode" && command != "frames" && command != "stats" && command != "log" && command != "cut" &&
-        command != "diff") {
-      throw program::UsageError("unknown command '" + command + "' (decode, frames, stats, log, cut or diff)");
+        command != "diff" && command != "replay") {
+      throw program::UsageError("unknown command '" + command + "' (decode, frames, stats, log, cut, diff or replay)");
     }
     const std::size_t logs = command == "diff" ? 2 : 1;
     if (args.size() < 1 + logs) {
@@ -172,10 +227,23 @@ int main(int argc, char** argv) {
     if (args.size() > 1 + logs) throw program::UsageError("unexpected argument '" + args[1 + logs] + "'");
     require_only(cli, command, "csv", "decode");
     require_only(cli, command, "json", "stats");
-    for (const char* option : {"from", "to", "out"}) {
+    require_only(cli, command, "reduced-model", "replay");
+    for (const char* option : {"from", "to"}) {
       if (cli.value(option) && command != "cut")
         throw program::UsageError(std::string("--") + option + " applies to 'cut' only");
     }
+    if (cli.value("out") && command != "cut" && command != "replay") {
+      throw program::UsageError("--out applies to 'cut' and 'replay' only");
+    }
+    for (const char* option : {"node", "scenario", "config"}) {
+      if (cli.value(option) && command != "replay")
+        throw program::UsageError(std::string("--") + option + " applies to 'replay' only");
+    }
+    if (cli.value("id") && command == "replay") {
+      throw program::UsageError("--id does not apply to 'replay' (every stream of the node is compared)");
+    }
+    const std::optional<trace::ReplayOptions> replay =
+        command == "replay" ? std::optional(replay_options(cli)) : std::nullopt;
     const trace::IdSelection ids = cli.value("id") ? trace::IdSelection::parse(*cli.value("id")) : trace::IdSelection{};
 
     const trace::TimeWindow window = command == "cut" ? time_window(cli) : trace::TimeWindow{};
@@ -192,6 +260,10 @@ int main(int argc, char** argv) {
         trace::write_statistics(reader, ids, cli.flag("json"), std::cout);
       } else if (command == "cut") {
         return run_cut(cli, reader, ids, window);
+      } else if (command == "replay") {
+        const bool equal = trace::write_replay(reader, *replay, std::cout);
+        std::cout.flush();
+        return equal ? program::kExitDone : 1;
       } else if (command == "diff") {
         if (args[1] == "-" && args[2] == "-") throw program::UsageError("diff: A and B cannot both be standard input");
         InputLog second(args[2]);

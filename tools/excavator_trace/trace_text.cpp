@@ -157,4 +157,14 @@ std::string physical_text(const hal::protocol::SignalInfo& signal, double physic
   return text.data();
 }
 
+std::string signal_value_text(const AnalysedFrame& analysed, std::size_t signal) {
+  if (analysed.message == nullptr || !analysed.decoded || signal >= analysed.message->signals.size()) return "-";
+  const hal::protocol::SignalInfo& info = analysed.message->signals[signal];
+  std::string text = analysed.decoded->value_names[signal].empty()
+                         ? physical_text(info, analysed.decoded->physical[signal])
+                         : std::string(analysed.decoded->value_names[signal]);
+  if (!info.unit.empty()) text.append(" ").append(info.unit);
+  return text;
+}
+
 }  // namespace excavator::trace

@@ -47,4 +47,9 @@ namespace excavator::trace {
 /// value shows exactly at its resolution ("0.25000" for a scale of 1e-5, "100000" for 16).
 [[nodiscard]] std::string physical_text(const hal::protocol::SignalInfo& signal, double physical);
 
+/// Signal `signal` (an index into the message's signals) of a decoded frame as the tables show
+/// it: its value name for an enum, else physical_text, then the DBC unit ("1234.5 N"); "-" for
+/// a frame that is no DBC message or was not decoded (wrong length).
+[[nodiscard]] std::string signal_value_text(const AnalysedFrame& analysed, std::size_t signal);
+
 }  // namespace excavator::trace

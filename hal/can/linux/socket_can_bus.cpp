@@ -129,6 +129,7 @@ ReceiveStatus SocketCanBus::receive(CanFrame& frame) noexcept {
         health_.last_os_error = os_error;
         return ReceiveStatus::error;
       }
+      fetch_read_ns_ = -1;
       continue;
     }
     auto& message = *message_ptr;
@@ -166,8 +167,14 @@ ReceiveStatus SocketCanBus::receive(CanFrame& frame) noexcept {
     frame.dlc = raw.len;
     frame.data = {};
     std::copy_n(raw.data, raw.len, frame.data.begin());
-    // The kernel stamps every frame once SO_TIMESTAMPNS is set; the fallback reads the same clock.
-    frame.timestamp_ns = metadata.has_timestamp ? metadata.timestamp_ns : realtime_now_ns();
+    // The kernel stamps every frame once SO_TIMESTAMPNS is set; the fallback reads the same
+    // clock, once per fetch.
+    if (metadata.has_timestamp) {
+      frame.timestamp_ns = metadata.timestamp_ns;
+    } else {
+      if (fetch_read_ns_ < 0) fetch_read_ns_ = realtime_now_ns();
+      frame.timestamp_ns = fetch_read_ns_;
+    }
     record_data_frame_received(health_);
     return ReceiveStatus::frame;
   }

@@ -90,6 +90,10 @@ class SocketCanBus final : public CanBus {
  private:
   /// struct can_frame is 16 bytes.
   ReceiveBatch<kReceiveBatch, 16> batch_;
+  // Where the kernel gives no receive timestamps (qemu-user does not pass SO_TIMESTAMPNS on),
+  // the frames of one fetch share one clock reading, taken at the first of them: one clock
+  // read per batch, not per frame (a clock read is a system call there). -1: not read yet.
+  std::int64_t fetch_read_ns_ = -1;
 };
 
 }  // namespace hal::can
