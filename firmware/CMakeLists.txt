@@ -22,6 +22,8 @@ add_library(excavator_firmware STATIC
   control/lag_compensator.cpp
   control/velocity_observer.cpp
   control/robust_dig_law.cpp
+  control/operator_assist.cpp
+  control/taught_trajectory.cpp
   config/dig_configuration.cpp
   app/latency_histogram.cpp
   app/dig_controller_app.cpp

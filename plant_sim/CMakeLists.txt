@@ -3,7 +3,7 @@
 #
 # excavator_plant: the machine and its node loop; like the firmware, no OS call and no heap in
 # the loop (all I/O through the hal/io ports).
-add_library(excavator_plant STATIC excavator_plant.cpp plant_node.cpp plant_node_settings.cpp)
+add_library(excavator_plant STATIC excavator_plant.cpp plant_node.cpp plant_node_settings.cpp sensor_faults.cpp)
 target_link_libraries(excavator_plant PUBLIC excavator_firmware)
 excavator_target_defaults(excavator_plant)
 

@@ -1,8 +1,11 @@
 // excavator-plant: the simulated hydraulic excavator and soil as a process on a CAN bus, the
 // peer of excavator-controller in the HIL runs (hal/excavator.dbc).
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "firmware/config/config_file.hpp"
@@ -21,12 +24,14 @@
 #include "plant_sim/plant_log_file.hpp"
 #include "plant_sim/plant_node.hpp"
 #include "plant_sim/plant_node_settings.hpp"
+#include "plant_sim/sensor_faults.hpp"
 
 namespace {
 
 constexpr const char* kUsage = R"(usage: excavator-plant [--can IFACE] [--mode realtime|lockstep]
                        [--scenario homogeneous|bilayered|free] [--config FILE] [--out DIR]
                        [--fifo-priority N] [--quiet]
+                       [--fault-silence-sensors AFTER:COUNT] [--fault-freeze-encoders AFTER]
 
 The "true" excavator and soil of the simulation runner (RK4 every 0.001 s subinterval) on a
 SocketCAN bus: publishes the joint encoders and the bucket force every subinterval, applies the
@@ -41,6 +46,12 @@ options:
   --out DIR           write DIR/plant_steps.csv and DIR/plant.json
   --fifo-priority N   request SCHED_FIFO priority N (1..99); refused -> warning, not failure
   --quiet             print nothing but warnings and errors
+  --fault-silence-sensors AFTER:COUNT
+                      test rig: send no sensor frames for COUNT subintervals, from AFTER
+                      subintervals after the first command (the fault campaign, docs/RELIABILITY.md)
+  --fault-freeze-encoders AFTER
+                      test rig: from AFTER subintervals after the first command the encoder frames
+                      keep coming with correct CRC and counter, but their angles stay frozen
   --help              this text
   --version           the version and the git revision this program was built from
 
@@ -49,12 +60,36 @@ exit codes: 0 the controller finished its dig and the valves closed; 2 bad optio
             5 the CAN interface cannot be opened; 6 stopped by a signal or the step limit.
 )";
 
+/// The test rig's sensor faults from the command line; UsageError naming the option.
+excavator::plant::SensorFaults sensor_faults(const excavator::program::CommandLine& cli) {
+  using excavator::program::UsageError;
+  excavator::plant::SensorFaults faults;
+  if (const auto silence = cli.value("fault-silence-sensors")) {
+    try {
+      faults = excavator::plant::parse_sensor_silence(*silence, faults);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--fault-silence-sensors ") + e.what());
+    }
+  }
+  if (const auto freeze = cli.number("fault-freeze-encoders")) {
+    if (*freeze < 0.0 || *freeze != std::floor(*freeze) || *freeze > 1e9) {
+      throw UsageError("--fault-freeze-encoders must be a whole number of subintervals, 0 to 1e9 (got " +
+                       *cli.value("fault-freeze-encoders") + ")");
+    }
+    faults.freeze_encoders_after_subintervals = static_cast<std::uint64_t>(*freeze);
+  }
+  return faults;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace excavator;
   const program::ProgramInfo info{
-      "excavator-plant", kUsage, {"can", "mode", "scenario", "config", "out", "fifo-priority"}, {"quiet"}};
+      "excavator-plant",
+      kUsage,
+      {"can", "mode", "scenario", "config", "out", "fifo-priority", "fault-silence-sensors", "fault-freeze-encoders"},
+      {"quiet"}};
   return program::run_program(info, argc, argv, [](const program::CommandLine& cli) {
     const program::BusProgramOptions options = program::bus_program_options(cli);
     const std::string& mode_name = options.mode;
@@ -69,8 +104,9 @@ int main(int argc, char** argv) {
     plant::ExcavatorPlant machine(cfg.plant, config::plant_soil(cfg.soil, scenario), cfg.timing.subinterval_s,
                                   plan->at(0).theta_rad);
 
-    const plant::PlantNodeSettings settings = plant::plant_node_settings(
+    plant::PlantNodeSettings settings = plant::plant_node_settings(
         cfg, mode_name == "lockstep" ? plant::PlantMode::lockstep : plant::PlantMode::realtime, plan->samples());
+    settings.sensor_faults = sensor_faults(cli);
     // max_steps is a few thousand subintervals: it fits std::size_t on the 32-bit targets too.
     std::vector<plant::PlantStepRecord> log_storage(static_cast<std::size_t>(settings.max_steps + 2));
     plant::PlantLog log(log_storage);

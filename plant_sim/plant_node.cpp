@@ -39,7 +39,10 @@ void PlantNode::lock(hal::io::FaultCode reason, std::int64_t now_ns) {
 void PlantNode::handle(const PlantInputs& in, std::int64_t now_ns) {
   report_.last_inputs = in;
   if (in.controller_status_seen && in.controller_state == hal::io::ControllerState::safe_hold) {
-    lock(hal::io::FaultCode::command_timeout, now_ns);
+    // The controller stopped commanding on purpose: its fault is the reason the valves close
+    // (a status without one, which no controller sends, counts as commands stopping).
+    lock(in.controller_fault != hal::io::FaultCode::none ? in.controller_fault : hal::io::FaultCode::command_timeout,
+         now_ns);
   }
   if (in.controller_status_seen && in.controller_state == hal::io::ControllerState::finished &&
       state_ != hal::io::PlantState::locked) {
@@ -57,6 +60,7 @@ void PlantNode::handle(const PlantInputs& in, std::int64_t now_ns) {
       state_ = hal::io::PlantState::running;
       status_due_ = true;
     }
+    if (!ever_commanded_) first_command_step_ = plant_.steps();
     ever_commanded_ = true;
     report_.last_command_step = plant_.steps();
     report_.last_command_ns = now_ns;  // lockstep: -1 (not read) unless the clock was read for it
@@ -64,7 +68,15 @@ void PlantNode::handle(const PlantInputs& in, std::int64_t now_ns) {
 }
 
 void PlantNode::publish(std::int64_t now_ns, bool log_it) {
-  io_.send_sensors(plant_.sensors(), plant_.steps());
+  hal::io::SensorReading reading = plant_.sensors();
+  const SensorFaults& faults = settings_.sensor_faults;
+  const std::uint64_t since_first_command = plant_.steps() - first_command_step_;
+  if (ever_commanded_ && faults.frozen(since_first_command)) {
+    if (!encoders_frozen_) frozen_theta_rad_ = reading.theta_rad;
+    encoders_frozen_ = true;
+    reading.theta_rad = frozen_theta_rad_;
+  }
+  if (!(ever_commanded_ && faults.silenced(since_first_command))) io_.send_sensors(reading, plant_.steps());
   if (log_it) log_.append(plant_, now_ns);
 }
 
@@ -165,7 +177,10 @@ PlantRunReport PlantNode::run_lockstep(const volatile std::sig_atomic_t* stop) {
   for (;;) {
     if (*stop != 0) return report_.exit = PlantExit::stopped, report_;
     if (plant_.steps() >= settings_.max_steps) return report_.exit = PlantExit::max_steps, report_;
-    const bool silence = !io_.wait_for_input(now + settings_.lockstep_command_timeout_ns, now);
+    const bool input = io_.wait_for_input(now + settings_.lockstep_command_timeout_ns, now);
+    // A stop signal ends the wait early: that is no silence of the controller's.
+    if (*stop != 0) return report_.exit = PlantExit::stopped, report_;
+    const bool silence = !input;
     const bool clock_read = silence || state_ == hal::io::PlantState::locked;
     if (clock_read) now = clock_.now_ns();
     io_.drain(in);

@@ -10,12 +10,14 @@
 ///   runtime.command_timeout_subintervals of its subintervals (in real time: of its
 ///   on-schedule subintervals; steps caught up back to back after a stall do not count), when in lockstep nothing arrived
 ///   for runtime.lockstep_command_timeout_s of wall time, or at once when the controller reports
-///   safe_hold. A lock is latched until the process restarts, like a machine whose valves need
+///   safe_hold (the controller's fault is then the lock's reason, e.g. sensor_timeout). A lock is latched until the process restarts, like a machine whose valves need
 ///   an operator reset.
 /// - Locks at once, with no fault, when the controller reports `finished` (the hand-over at the
 ///   end of a dig), sends that subinterval's frames with its locked status and ends.
 /// - Otherwise ends after it has been locked for `exit_after_lock_ns`, or on request (SIGTERM,
 ///   SIGINT: locks with stop_requested and reports it before it ends).
+///
+/// - As a test rig, plays the sensor faults of `settings.sensor_faults` (none by default).
 ///
 /// No allocation in the loop; all I/O through PlantIo and hal::io::LoopClock.
 #include <csignal>
@@ -26,6 +28,7 @@
 #include "hal/io/plant_io.hpp"
 #include "hal/io/plant_ticker.hpp"
 #include "plant_sim/plant_log.hpp"
+#include "plant_sim/sensor_faults.hpp"
 
 namespace excavator::plant {
 
@@ -44,6 +47,7 @@ struct PlantNodeSettings {
   int status_period_subintervals = 0;
   std::int64_t exit_after_lock_ns = 0;
   std::uint64_t max_steps = 0;  ///< safety net: the plant stops after this many subintervals
+  SensorFaults sensor_faults;   ///< none by default (sensor_faults.hpp)
 };
 
 enum class PlantExit {
@@ -101,6 +105,9 @@ class PlantNode {
   bool status_due_ = true;
   std::uint64_t last_status_step_ = 0;
   bool ever_commanded_ = false;
+  std::uint64_t first_command_step_ = 0;                                  // the origin of the sensor faults' schedule
+  hal::io::JointVector frozen_theta_rad_ = hal::io::JointVector::Zero();  // a frozen encoder's angles
+  bool encoders_frozen_ = false;
   bool handed_over_ = false;    // locked on the controller's `finished`: the run ends
   int quiet_subintervals_ = 0;  // real time: on-schedule subintervals since the last command
   PlantRunReport report_;

@@ -29,9 +29,14 @@ add_executable(excavator-gains excavator_gains/main.cpp)
 target_link_libraries(excavator-gains PRIVATE excavator_firmware excavator_program_support)
 excavator_target_defaults(excavator-gains)
 
+# The age of the readings behind a real-time run's commands, a library of its own for its unit test.
+add_library(excavator_sensor_set_latency STATIC hil/sensor_set_latency.cpp)
+target_link_libraries(excavator_sensor_set_latency PUBLIC excavator_firmware excavator_plant_log_file)
+excavator_target_defaults(excavator_sensor_set_latency)
+
 add_executable(excavator-hil-report hil/excavator_hil_report.cpp)
 target_link_libraries(excavator-hil-report PRIVATE excavator_tool_support excavator_plant_log_file
-                      excavator_config_file)
+                      excavator_config_file excavator_sensor_set_latency)
 excavator_target_defaults(excavator-hil-report)
 
 # The machine-time stamping of lockstep logs, a library of its own for its unit test.
@@ -50,22 +55,29 @@ excavator_target_defaults(excavator-bus-recorder)
 add_executable(excavator-trace
   excavator_trace/main.cpp
   excavator_trace/decode_command.cpp
+  excavator_trace/bus_monitor.cpp
   excavator_trace/diff_command.cpp
   excavator_trace/frame_analysis.cpp
   excavator_trace/frames_command.cpp
   excavator_trace/id_selection.cpp
   excavator_trace/message_catalogue.cpp
+  excavator_trace/monitor_command.cpp
   excavator_trace/replay_clock.cpp
   excavator_trace/replay_command.cpp
   excavator_trace/replay_nodes.cpp
   excavator_trace/replay_script.cpp
+  excavator_trace/signal_selection.cpp
   excavator_trace/stats_command.cpp
   excavator_trace/trace_reader.cpp
   excavator_trace/trace_statistics.cpp
   excavator_trace/trace_text.cpp
   excavator_trace/wire_bits.cpp)
 # replay runs the real nodes: the firmware (excavator_firmware through the program support),
-# the plant, and their links.
+# the plant, and their links; monitor reads SocketCAN (excavator_can) on the OS clock and stop
+# signals (excavator_hal_os).
 target_link_libraries(excavator-trace PRIVATE excavator_program_support excavator_protocol excavator_can
-                      excavator_plant excavator_hal_link)
+                      excavator_plant excavator_hal_link excavator_hal_os)
 excavator_target_defaults(excavator-trace)
+
+# Teach and repeat: excavator-teleop and excavator-teach (docs/TEACH_AND_REPEAT.md).
+add_subdirectory(teleop)

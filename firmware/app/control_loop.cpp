@@ -6,14 +6,14 @@ namespace {
 
 constexpr double kNsPerUs = 1000.0;
 
-void send_actions(const TickActions& actions, ControllerIo& io, DigControllerApp& app, std::uint64_t overruns) {
+void send_actions(const TickActions& actions, ControllerIo& io, const LoopApp& app, std::uint64_t overruns) {
   if (actions.send_command) io.send_command(actions.command_N);
   if (actions.send_status) io.send_status(app.status(overruns));
 }
 
 bool stop_asked(const volatile std::sig_atomic_t* stop) { return stop != nullptr && *stop != 0; }
 
-std::uint64_t run_realtime(const LoopSettings& s, LoopClock& clock, ControllerIo& io, DigControllerApp& app,
+std::uint64_t run_realtime(const LoopSettings& s, LoopClock& clock, ControllerIo& io, const LoopApp& app,
                            LoopStatistics& stats, const volatile std::sig_atomic_t* stop) {
   const std::int64_t sample_ns = s.subinterval_ns * s.subintervals_per_sample;
   std::int64_t origin_ns = clock.now_ns() + s.subinterval_ns;
@@ -62,7 +62,7 @@ std::uint64_t run_realtime(const LoopSettings& s, LoopClock& clock, ControllerIo
 // 40-100 us inside user-mode Linux).
 constexpr std::uint64_t kComputeSampleEvery = 16;
 
-std::uint64_t run_lockstep(const LoopSettings& s, LoopClock& clock, ControllerIo& io, DigControllerApp& app,
+std::uint64_t run_lockstep(const LoopSettings& s, LoopClock& clock, ControllerIo& io, const LoopApp& app,
                            LoopStatistics& stats, const volatile std::sig_atomic_t* stop) {
   const auto per_sample = static_cast<std::uint32_t>(s.subintervals_per_sample);
   SensorSnapshot sensors;
@@ -122,7 +122,7 @@ std::uint64_t run_lockstep(const LoopSettings& s, LoopClock& clock, ControllerIo
       }
       previous_sample_ns = plant_moved_on ? now_ns : -1;
     }
-    const TickActions actions = app.on_tick(tick, sensors, now_ns);
+    const TickActions actions = app.on_tick(tick, sensors, now_ns, false);
     send_actions(actions, io, app, 0);
     if (actions.sample_tick) {
       if (samples++ % kComputeSampleEvery == 0) {
@@ -149,6 +149,11 @@ std::uint64_t run_lockstep(const LoopSettings& s, LoopClock& clock, ControllerIo
 }  // namespace
 
 std::uint64_t run_control_loop(const LoopSettings& settings, LoopClock& clock, ControllerIo& io, DigControllerApp& app,
+                               LoopStatistics& stats, const volatile std::sig_atomic_t* stop) {
+  return run_control_loop(settings, clock, io, LoopApp::of(app), stats, stop);
+}
+
+std::uint64_t run_control_loop(const LoopSettings& settings, LoopClock& clock, ControllerIo& io, const LoopApp& app,
                                LoopStatistics& stats, const volatile std::sig_atomic_t* stop) {
   const std::int64_t started_ns = clock.now_ns();
   const std::uint64_t ticks = settings.mode == LoopMode::realtime ? run_realtime(settings, clock, io, app, stats, stop)

@@ -16,6 +16,7 @@
 #include <cstdint>
 
 #include "firmware/app/dig_controller_app.hpp"
+#include "firmware/app/loop_app.hpp"
 #include "firmware/app/loop_statistics.hpp"
 #include "hal/io/controller_io.hpp"
 #include "hal/io/loop_clock.hpp"
@@ -41,6 +42,12 @@ struct LoopSettings {
 /// app is asked to stop (DigControllerApp::request_stop), which ends the loop at that tick.
 [[nodiscard]] std::uint64_t run_control_loop(const LoopSettings& settings, LoopClock& clock, ControllerIo& io,
                                              DigControllerApp& app, LoopStatistics& stats,
+                                             const volatile std::sig_atomic_t* stop = nullptr);
+
+/// The same loop for any application seen through LoopApp (the automatic dig above runs
+/// through LoopApp::of(app), unchanged; excavator-teleop's operator assist through its own).
+[[nodiscard]] std::uint64_t run_control_loop(const LoopSettings& settings, LoopClock& clock, ControllerIo& io,
+                                             const LoopApp& app, LoopStatistics& stats,
                                              const volatile std::sig_atomic_t* stop = nullptr);
 
 }  // namespace excavator::app

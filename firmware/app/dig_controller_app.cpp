@@ -29,6 +29,8 @@ DigControllerApp::DigControllerApp(control::DigTask& task, ControllerLog& log, c
       log_(log),
       per_sample_(timing.subintervals_per_sample()),
       sensor_timeout_ticks_(runtime.sensor_timeout_subintervals),
+      following_error_limit_rad_(runtime.following_error_limit_rad),
+      sensor_blackout_ticks_(static_cast<std::uint64_t>(runtime.sensor_blackout_subintervals)),
       hold_after_samples_(timing.hold_after_dig_samples),
       plant_wait_ns_(static_cast<std::int64_t>(std::llround(runtime.plant_wait_timeout_s * 1e9))),
       status_period_ticks_(whole_ticks(runtime.status_period_s, timing.subinterval_s)),
@@ -50,6 +52,7 @@ void DigControllerApp::latch(FaultCode fault, std::uint64_t tick) {
     fault_ = fault;
     fault_tick_ = tick;
     fault_catch_up_ticks_ = catch_up_ticks_while_missing_;
+    last_complete_tick_before_fault_ = last_complete_tick_;
   }
   enter(ControllerState::safe_hold);
 }
@@ -73,7 +76,7 @@ TickActions DigControllerApp::on_tick(std::uint64_t tick, const SensorSnapshot& 
   supervise(tick, sensors, now_ns, catching_up);
   if (state_ == ControllerState::hold || state_ == ControllerState::dig || state_ == ControllerState::done ||
       (state_ == ControllerState::finished && !finished_)) {
-    command(tick, sensors, now_ns, actions);
+    command(tick, sensors, now_ns, sensors.complete && !catching_up, actions);
   }
   if (state_ == ControllerState::safe_hold && tick - fault_tick_ >= 3 * status_period_ticks_) {
     finished_ = true;  // the fault has been on the bus for three heartbeats
@@ -123,7 +126,8 @@ void DigControllerApp::supervise_dig(std::uint64_t tick, const SensorSnapshot& s
     latch(FaultCode::bus_off, tick);
   } else if (sensors.plant_status_seen && sensors.plant_state == PlantState::locked) {
     latch(FaultCode::plant_locked, tick);
-  } else if (missing_ticks_ >= sensor_timeout_ticks_) {
+  } else if (missing_ticks_ >= sensor_timeout_ticks_ ||
+             static_cast<std::uint64_t>(missing_ticks_) + catch_up_ticks_while_missing_ >= sensor_blackout_ticks_) {
     latch(FaultCode::sensor_timeout, tick);
   }
 }
@@ -142,11 +146,20 @@ void DigControllerApp::supervise_handover(std::uint64_t tick, const SensorSnapsh
 }
 
 void DigControllerApp::command(std::uint64_t tick, const SensorSnapshot& sensors, std::int64_t now_ns,
-                               TickActions& actions) {
+                               bool fresh_reading, TickActions& actions) {
   control::ControlOutput out;
   if (!task_.on_subinterval(tick - origin_tick_, sensors.reading, out)) return;
   if (out.status != control::ControlStatus::ok) {
     latch(FaultCode::unreachable_target, tick);
+    return;
+  }
+  // The encoders against the plan: a reading that no longer follows it (frozen, jammed) is
+  // refused before its command goes out. Only a reading of this tick counts: after a stall of
+  // the host the loop catches up its samples on the last reading, which the plan has left
+  // behind without the machine having done anything wrong (the sensor watchdog covers that).
+  if (fresh_reading &&
+      (sensors.reading.theta_rad - task_.last_desired_theta_rad()).cwiseAbs().maxCoeff() > following_error_limit_rad_) {
+    latch(FaultCode::following_error, tick);
     return;
   }
   actions.send_command = true;

@@ -8,7 +8,12 @@
 /// - no complete sensor set for `sensor_timeout_subintervals` consecutive on-schedule ticks →
 ///   sensor_timeout. Ticks the loop runs back to back to catch up after a stall do not count:
 ///   no time passes between them, so the plant (stalled by the same hiccup) cannot have sent
-///   anything; they neither advance nor reset the count.
+///   anything; they neither advance nor reset the count. They do count towards the wider bound
+///   `sensor_blackout_subintervals` (all ticks without a complete set, late or not), so that a
+///   host that runs late on every tick still times out.
+/// - at a sample, a joint reading of that tick (a complete set, on schedule) more than
+///   `following_error_limit_rad` from the angle it should track → following_error (a frozen
+///   encoder passes every end-to-end check);
 /// - a value out of range, bus-off, the plant reporting `locked` while active, or a control
 ///   law failure → that fault;
 ///   every one of them: safe_hold (latched), no more commands (the plant's valves lock).
@@ -93,8 +98,12 @@ class DigControllerApp {
   [[nodiscard]] std::uint64_t fault_tick() const { return fault_tick_; }
   /// Catch-up ticks among those between the last complete sensor set and the fault.
   [[nodiscard]] std::uint64_t fault_catch_up_ticks() const { return fault_catch_up_ticks_; }
-  /// The last tick with a complete sensor set (valid once one arrived).
+  /// The last tick with a complete sensor set (valid once one arrived). Sets keep arriving
+  /// after a fault (the plant sends until it locks): see last_complete_tick_before_fault().
   [[nodiscard]] std::uint64_t last_complete_tick() const { return last_complete_tick_; }
+  /// The last tick with a complete sensor set before the fault was latched (valid when
+  /// fault() != none): fault_tick() minus this is how long the watchdog went without one.
+  [[nodiscard]] std::uint64_t last_complete_tick_before_fault() const { return last_complete_tick_before_fault_; }
   /// Tick at which the hold (task tick 0) began.
   [[nodiscard]] std::uint64_t hold_start_tick() const { return origin_tick_; }
   [[nodiscard]] ControllerStatusReport status(std::uint64_t cycle_overruns) const;
@@ -106,13 +115,17 @@ class DigControllerApp {
   void supervise_dig(std::uint64_t tick, const SensorSnapshot& sensors, bool catching_up);
   void supervise_handover(std::uint64_t tick, const SensorSnapshot& sensors);
   /// Runs the DigTask; on a sample tick fills the command and the pending log record.
-  void command(std::uint64_t tick, const SensorSnapshot& sensors, std::int64_t now_ns, TickActions& actions);
+  /// `fresh_reading`: this tick's snapshot brought a complete set and the tick runs on schedule.
+  void command(std::uint64_t tick, const SensorSnapshot& sensors, std::int64_t now_ns, bool fresh_reading,
+               TickActions& actions);
   void enter(ControllerState state);
 
   control::DigTask& task_;
   ControllerLog& log_;
   int per_sample_;
   int sensor_timeout_ticks_;
+  double following_error_limit_rad_;
+  std::uint64_t sensor_blackout_ticks_;
   int hold_after_samples_;
   std::int64_t plant_wait_ns_;
   std::uint64_t status_period_ticks_;
@@ -125,6 +138,7 @@ class DigControllerApp {
   std::uint64_t origin_tick_ = 0;
   std::uint64_t fault_tick_ = 0;
   std::uint64_t last_complete_tick_ = 0;
+  std::uint64_t last_complete_tick_before_fault_ = 0;
   std::uint64_t last_status_tick_ = 0;
   bool status_due_ = true;
   int missing_ticks_ = 0;

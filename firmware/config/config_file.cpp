@@ -103,6 +103,18 @@ class Binder {
     fail(current_key_, "must be one of " + list + " (got \"" + v + "\")");
   }
 
+  // Any string, at most `max_length` characters, without control characters (a path).
+  std::string text(std::initializer_list<std::string_view> paths, std::size_t max_length) {
+    const toml::node& n = find(paths);
+    if (!n.is_string()) fail(current_key_, "must be a string (got " + describe(n) + ")");
+    const std::string v = *n.value<std::string>();
+    if (v.size() > max_length) fail(current_key_, "is longer than " + std::to_string(max_length) + " characters");
+    for (const char ch : v) {
+      if (static_cast<unsigned char>(ch) < 0x20U || ch == 0x7F) fail(current_key_, "holds a control character");
+    }
+    return v;
+  }
+
   template <int N>
   Eigen::Matrix<double, N, 1> vector(std::initializer_list<std::string_view> paths, double min, double max) {
     const toml::node& n = find(paths);
@@ -415,6 +427,50 @@ void check_run_length(Binder& b, const config::DigConfiguration& c) {
   }
 }
 
+// How the two processes guard each other on the bus (docs/RUNTIME.md).
+config::RuntimeConfig bind_runtime(Binder& b) {
+  config::RuntimeConfig r;
+  r.sensor_timeout_subintervals = static_cast<int>(b.integer({"runtime.sensor_timeout_subintervals"}, 1, 1000));
+  r.sensor_blackout_subintervals = static_cast<int>(b.integer({"runtime.sensor_blackout_subintervals"}, 1, 100000));
+  if (r.sensor_blackout_subintervals < r.sensor_timeout_subintervals) {
+    b.fail(b.current_key(), "must be at least runtime.sensor_timeout_subintervals (" +
+                                std::to_string(r.sensor_timeout_subintervals) + ")");
+  }
+  r.following_error_limit_rad = b.number({"runtime.following_error_limit_rad"}, 0.0, 10.0, true);
+  r.command_timeout_subintervals = static_cast<int>(b.integer({"runtime.command_timeout_subintervals"}, 1, 1000));
+  r.lockstep_reply_timeout_s = b.number({"runtime.lockstep_reply_timeout_s"}, 0.0, 10.0, true);
+  r.lockstep_command_timeout_s = b.number({"runtime.lockstep_command_timeout_s"}, 0.0, 60.0, true);
+  r.status_period_s = b.number({"runtime.status_period_s"}, 0.0, 10.0, true);
+  r.plant_wait_timeout_s = b.number({"runtime.plant_wait_timeout_s"}, 0.0, 3600.0, true);
+  r.rehearse_before_loop = b.boolean({"runtime.rehearse_before_loop"});
+  return r;
+}
+
+// The plan's source: the planned stroke of [trajectory], or a taught plan file
+// (docs/TEACH_AND_REPEAT.md).
+config::TrajectoryChoice bind_trajectory_choice(Binder& b) {
+  config::TrajectoryChoice choice;
+  choice.source = b.choice({"trajectory.source"}, {"planned", "taught"}) == "taught"
+                      ? config::TrajectorySource::taught
+                      : config::TrajectorySource::planned;
+  choice.taught_plan_file = b.text({"trajectory.taught_plan_file"}, 4096);
+  if (choice.source == config::TrajectorySource::taught && choice.taught_plan_file.empty()) {
+    b.fail("trajectory.taught_plan_file", "must name the plan file when trajectory.source is \"taught\"",
+           "trajectory.source");
+  }
+  return choice;
+}
+
+// excavator-teleop's operator assist.
+config::TeleopConfig bind_teleop(Binder& b) {
+  config::TeleopConfig t;
+  t.max_rate_rad_s = b.vector<3>({"teleop.max_rate_rad_s"}, 0.0, 10.0);
+  if (!(t.max_rate_rad_s.array() > 0.0).all()) b.fail(b.current_key(), "must be positive for every joint");
+  t.natural_frequency_rad_s = b.number({"teleop.natural_frequency_rad_s"}, 0.0, 1000.0, true);
+  t.damping_ratio = b.number({"teleop.damping_ratio"}, 0.0, 10.0, true);
+  return t;
+}
+
 }  // namespace
 
 config::DigConfiguration load_dig_configuration_from_text(std::string_view user_toml, std::string_view source_name) {
@@ -426,14 +482,7 @@ config::DigConfiguration load_dig_configuration_from_text(std::string_view user_
   config::DigConfiguration c;
 
   c.timing = bind_timing(b);
-  c.runtime.sensor_timeout_subintervals = static_cast<int>(b.integer({"runtime.sensor_timeout_subintervals"}, 1, 1000));
-  c.runtime.command_timeout_subintervals =
-      static_cast<int>(b.integer({"runtime.command_timeout_subintervals"}, 1, 1000));
-  c.runtime.lockstep_reply_timeout_s = b.number({"runtime.lockstep_reply_timeout_s"}, 0.0, 10.0, true);
-  c.runtime.lockstep_command_timeout_s = b.number({"runtime.lockstep_command_timeout_s"}, 0.0, 60.0, true);
-  c.runtime.status_period_s = b.number({"runtime.status_period_s"}, 0.0, 10.0, true);
-  c.runtime.plant_wait_timeout_s = b.number({"runtime.plant_wait_timeout_s"}, 0.0, 3600.0, true);
-  c.runtime.rehearse_before_loop = b.boolean({"runtime.rehearse_before_loop"});
+  c.runtime = bind_runtime(b);
 
   c.nominal = bind_excavator(b, "model");
   check_actuation_over_limits(b, c.nominal, "model");
@@ -459,6 +508,8 @@ config::DigConfiguration load_dig_configuration_from_text(std::string_view user_
                                         std::to_string(control::kMaxTrajectorySamples - 3));
   }
   check_run_length(b, c);
+  c.trajectory_choice = bind_trajectory_choice(b);
+  c.teleop = bind_teleop(b);
 
   c.controller.transient.overshoot_fraction = b.number({"controller.overshoot_fraction"}, 0.0, 1.0, true);
   if (!(c.controller.transient.overshoot_fraction < 1.0)) b.fail(b.current_key(), "must be below 1");
@@ -528,7 +579,13 @@ config::DigConfiguration load_dig_configuration(const std::optional<std::filesys
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (in.bad()) throw ConfigError("", name + ": cannot read the configuration file");
   text.resize(static_cast<std::size_t>(in.gcount()));
-  return load_dig_configuration_from_text(text, name);
+  config::DigConfiguration loaded = load_dig_configuration_from_text(text, name);
+  // A relative taught plan is found next to the file that names it, wherever the program runs.
+  std::string& plan_file = loaded.trajectory_choice.taught_plan_file;
+  if (!plan_file.empty() && std::filesystem::path(plan_file).is_relative()) {
+    plan_file = (user_file->parent_path() / plan_file).lexically_normal().string();
+  }
+  return loaded;
 }
 
 }  // namespace excavator::config

@@ -3,6 +3,7 @@
 /// config/default.toml (embedded in each program) overlaid with the user's `--config` file;
 /// this header holds no default of its own, so the TOML file stays the single source.
 #include <cstdint>
+#include <string>
 
 #include "firmware/control/desired_trajectory.hpp"
 #include "firmware/control/digging_controller.hpp"
@@ -28,6 +29,16 @@ struct RuntimeConfig {
   /// Controller watchdog: this many consecutive subintervals without a complete set of
   /// accepted sensor frames is a sensor_timeout fault (→ safe hold).
   int sensor_timeout_subintervals = 0;
+  /// Controller watchdog, the bound behind the one above: this many consecutive ticks without a
+  /// complete sensor set, the ticks run late to catch up after a stall included, is a
+  /// sensor_timeout too. Catch-up ticks do not count above (the peer, stalled by the same
+  /// hiccup, cannot have sent anything), so a host that runs late on every tick would otherwise
+  /// never time out. At least sensor_timeout_subintervals.
+  int sensor_blackout_subintervals = 0;
+  /// Controller supervision: at a sample, a joint reading this far from the angle it should
+  /// track is a following_error fault (→ safe hold). End-to-end protection cannot see a frozen
+  /// encoder whose frames keep coming; the growing difference to the plan shows it.
+  double following_error_limit_rad = 0.0;
   /// Plant: this many of its subintervals without an accepted command lock the cylinders.
   int command_timeout_subintervals = 0;
   /// Lockstep: how long the controller waits for the sensor frames answering a SYNC before it
@@ -89,6 +100,28 @@ struct PlantConfig {
   PlantSoilLayers soil;  ///< set by the configuration loader ([soil.*] overlaid with [plant.soil.*])
 };
 
+/// Where the controller's plan comes from ([trajectory] source): the stroke planned from the
+/// [trajectory] path keys (the paper's Figure 4), or a plan taught by an operator and recorded
+/// by `excavator-teach` (docs/TEACH_AND_REPEAT.md).
+enum class TrajectorySource { planned, taught };
+
+struct TrajectoryChoice {
+  TrajectorySource source = TrajectorySource::planned;
+  /// trajectory.taught_plan_file; relative paths are resolved against the directory of the
+  /// configuration file that sets the key. Empty unless source is taught.
+  std::string taught_plan_file;
+};
+
+/// excavator-teleop's operator assist ([teleop], docs/TEACH_AND_REPEAT.md): a full joystick
+/// deflection asks for the joint's maximum rate; the joint reference it integrates is held by
+/// a PD of natural frequency ωn and damping ζ on the nominal model's inertia, with gravity
+/// compensation.
+struct TeleopConfig {
+  model::JointVector max_rate_rad_s = model::JointVector::Zero();  ///< boom, arm, bucket
+  double natural_frequency_rad_s = 0.0;
+  double damping_ratio = 0.0;
+};
+
 struct DigConfiguration {
   TimingConfig timing;
   RuntimeConfig runtime;
@@ -96,7 +129,9 @@ struct DigConfiguration {
   PlantConfig plant;
   SoilConfig soil;
   control::DiggingPathSpec trajectory;
+  TrajectoryChoice trajectory_choice;
   ControllerConfig controller;
+  TeleopConfig teleop;
 };
 
 /// The experiments of the paper.

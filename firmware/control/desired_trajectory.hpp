@@ -71,6 +71,7 @@ class DesiredTrajectory {
 
  private:
   friend struct TrajectoryBuilder;
+  friend struct TaughtTrajectoryBuilder;  // taught_trajectory.hpp: a plan an operator taught
   std::array<TrajectorySample, kMaxTrajectorySamples> table_{};
   std::size_t count_ = 0;
   double period_s_ = 0.0;

@@ -61,6 +61,7 @@ bool DigTask::on_subinterval(std::uint64_t tick, const SensorReading& reading, C
   out = robust_ ? robust_law_.step(plan_, plan_sample, rest_at_start_, measurement_)
                 : controller_.step(desired, measurement_);
   last_sample_ = sample;
+  last_desired_theta_rad_ = desired.theta_rad;
   return true;
 }
 

@@ -48,6 +48,8 @@ class DigTask {
   /// True once every sample of the plan (k = 0..N−1) has been commanded.
   [[nodiscard]] bool finished() const { return last_plan_sample() + 1 >= static_cast<std::int64_t>(plan_.samples()); }
   [[nodiscard]] int hold_samples() const { return hold_samples_; }
+  /// The joint angles the last command tracked (the plan's, or the start pose during the hold).
+  [[nodiscard]] const JointVector& last_desired_theta_rad() const { return last_desired_theta_rad_; }
   /// The measurement the last command was computed from.
   [[nodiscard]] const JointMeasurement& last_measurement() const { return measurement_; }
 
@@ -63,6 +65,7 @@ class DigTask {
   JointVector previous_theta_rad_ = JointVector::Zero();
   JointMeasurement measurement_;
   std::int64_t last_sample_ = -1;
+  JointVector last_desired_theta_rad_ = JointVector::Zero();
   bool robust_ = false;
   RobustDigLaw robust_law_;
 };

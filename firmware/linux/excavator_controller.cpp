@@ -138,6 +138,7 @@ int main(int argc, char** argv) {
       json.key("fault").string(hal::io::to_string(dig.fault()));
       json.key("fault_tick").integer(dig.fault_tick());
       json.key("last_complete_sensor_tick").integer(dig.last_complete_tick());
+      json.key("last_complete_sensor_tick_before_fault").integer(dig.last_complete_tick_before_fault());
       json.key("fault_catch_up_ticks").integer(dig.fault_catch_up_ticks());
       json.key("hold_start_tick").integer(dig.hold_start_tick());
       json.key("handover_tick").integer(dig.handover_tick());

@@ -19,6 +19,8 @@ struct PlantInputs {
   std::uint32_t last_sync_tick = 0;  ///< the latest SYNC's tick
   bool controller_status_seen = false;
   ControllerState controller_state = ControllerState::boot;
+  /// The fault the controller's latest status reported (its reason, when it is in safe_hold).
+  FaultCode controller_fault = FaultCode::none;
   std::uint32_t rejected_frames = 0;  ///< since start, saturating
   std::uint32_t lost_frames = 0;
   FaultCode last_rejection = FaultCode::none;

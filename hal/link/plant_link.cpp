@@ -43,6 +43,7 @@ void PlantLink::accept(const can::CanFrame& frame, hal::io::PlantInputs& out) {
       if (verdict == FaultCode::none) {
         sticky_.controller_status_seen = true;
         sticky_.controller_state = static_cast<ControllerState>(r.msg.controller_state);
+        sticky_.controller_fault = r.msg.fault_code;
       }
       break;
     }
@@ -63,6 +64,7 @@ void PlantLink::drain(hal::io::PlantInputs& out) {
   }
   out.controller_status_seen = sticky_.controller_status_seen;
   out.controller_state = sticky_.controller_state;
+  out.controller_fault = sticky_.controller_fault;
   out.bus_off = bus_.health().bus_off;
   rejections_.lost = 0;
   add(rejections_.lost, command_rx_.e2e_counters().lost_frames);

@@ -54,7 +54,7 @@ LoopSettings settings(LoopMode mode, std::uint64_t max_ticks) {
 class ControlLoopTest : public ::testing::Test {
  protected:
   ControlLoopTest()
-      : rig_(std::make_unique<ControllerRig>(test_support::default_configuration())),
+      : rig_(std::make_unique<ControllerRig>(test_support::stand_still_plant_configuration())),
         clock_(kT0, &trace_),
         io_(clock_, trace_, rig_->start_reading()) {}
 

@@ -36,6 +36,7 @@ constexpr std::uint64_t kHoldSamples = 10;           // hold_before_dig_s 0.10 /
 constexpr std::uint64_t kPlanSamples = 200;          // [trajectory] duration_s 2.00 / 0.01
 constexpr std::uint64_t kHoldAfterSamples = 10;      // hold_after_dig_s 0.10 / 0.01
 constexpr std::uint64_t kSensorTimeoutTicks = 3;     // [runtime] sensor_timeout_subintervals
+constexpr std::uint64_t kSensorBlackoutTicks = 100;  // [runtime] sensor_blackout_subintervals
 constexpr std::uint64_t kStatusPeriodTicks = 100;    // status_period_s 0.10 / 0.001
 constexpr std::uint64_t kPlantWaitTicks = 10'000;    // plant_wait_timeout_s 10.0 / 0.001
 
@@ -52,7 +53,7 @@ constexpr std::int64_t kStart_ns = 5'000'000'000;
 class DigControllerAppTest : public ::testing::Test {
  protected:
   DigControllerAppTest()
-      : rig_(std::make_unique<ControllerRig>(test_support::default_configuration())),
+      : rig_(std::make_unique<ControllerRig>(test_support::stand_still_plant_configuration())),
         clock_(kStart_ns, &trace_),
         io_(clock_, trace_, rig_->start_reading()) {}
 
@@ -64,6 +65,7 @@ class DigControllerAppTest : public ::testing::Test {
     ASSERT_EQ(c.timing.hold_after_dig_samples, 10);
     ASSERT_EQ(rig_->plan().samples(), 200U);
     ASSERT_EQ(c.runtime.sensor_timeout_subintervals, 3);
+    ASSERT_EQ(c.runtime.sensor_blackout_subintervals, 100);
     ASSERT_EQ(c.runtime.status_period_s, 0.10);
     ASSERT_EQ(c.runtime.plant_wait_timeout_s, 10.0);
     ASSERT_EQ(c.nominal.joint_limits.upper_rad(0), 1.0);
@@ -71,7 +73,7 @@ class DigControllerAppTest : public ::testing::Test {
 
   /// A rig whose control law uses `options` (before any tick has run).
   void rebuild(const RigOptions& options) {
-    rig_ = std::make_unique<ControllerRig>(test_support::default_configuration(), options);
+    rig_ = std::make_unique<ControllerRig>(test_support::stand_still_plant_configuration(), options);
   }
 
   DigControllerApp& app() { return rig_->app(); }
@@ -293,6 +295,16 @@ TEST_F(DigControllerAppTest, SensorTimeoutAfterExactlyThreeOnScheduleTicksWithou
   EXPECT_EQ(command_ticks(), (std::vector<std::uint64_t>{0, 10, 20})) << "no command after the fault";
 }
 
+TEST_F(DigControllerAppTest, TheLastCompleteSetBeforeTheFaultStaysWhenSetsArriveAgain) {
+  io_.script_reads(21, 30, SensorTraffic::silence());  // a gap of ten subintervals, then sets again
+  app().start();
+  run_through(40);
+  EXPECT_EQ(app().fault(), FaultCode::sensor_timeout);
+  EXPECT_EQ(app().fault_tick(), 23U);
+  EXPECT_EQ(app().last_complete_tick_before_fault(), 20U);
+  EXPECT_EQ(app().last_complete_tick(), 40U) << "the plant sends on until it locks";
+}
+
 TEST_F(DigControllerAppTest, CaughtUpTicksNeitherAdvanceNorResetTheSensorWatchdog) {
   io_.script_reads(21, 100, SensorTraffic::silence());
   app().start();
@@ -307,6 +319,65 @@ TEST_F(DigControllerAppTest, CaughtUpTicksNeitherAdvanceNorResetTheSensorWatchdo
   EXPECT_EQ(app().fault_tick(), 26U);
   EXPECT_EQ(app().fault_catch_up_ticks(), 3U);
   EXPECT_EQ(app().last_complete_tick(), 20U);
+}
+
+TEST_F(DigControllerAppTest, AHostLateOnEveryTickStillTimesOutAfterTheBlackoutBound) {
+  // A host so loaded that almost every tick runs late: one on-schedule tick, then 49 caught up.
+  // The on-schedule count alone would reach 3 only at tick 121; the blackout bound (100 ticks
+  // without a complete set, [runtime] sensor_blackout_subintervals) ends it at tick 120.
+  io_.script_reads(21, 200, SensorTraffic::silence());
+  app().start();
+  run_through(20);
+  for (int round = 0; round < 2; ++round) {
+    run_tick();                                            // ticks 21 and 71: the count becomes 1, then 2
+    for (int late = 0; late < 48; ++late) run_tick(true);  // up to ticks 69 and 119
+    if (round == 1) {
+      EXPECT_EQ(app().fault(), FaultCode::none) << "99 ticks without sensors are tolerated";
+    }
+    run_tick(true);  // ticks 70 and 120
+  }
+  EXPECT_EQ(app().fault(), FaultCode::sensor_timeout);
+  EXPECT_EQ(app().fault_tick(), 20U + kSensorBlackoutTicks);
+  EXPECT_EQ(app().fault_catch_up_ticks(), 98U);
+  EXPECT_EQ(app().last_complete_tick(), 20U);
+}
+
+TEST_F(DigControllerAppTest, AReadingThatNoLongerFollowsThePlanLatchesFollowingError) {
+  // The defaults' limit, 0.05 rad. The scripted plant stands at the start pose, which is what
+  // the plan asks for during the hold: its error is zero until the reading is moved.
+  rig_ = std::make_unique<ControllerRig>(test_support::default_configuration());
+  ASSERT_EQ(rig_->config().runtime.following_error_limit_rad, 0.05);
+  app().start();
+  run_through(40);
+  ASSERT_EQ(app().state(), ControllerState::hold);
+  hal::io::SensorReading off = rig_->start_reading();
+  off.theta_rad(1) += 0.049;  // the arm, within the limit
+  io_.set_reading(off);
+  run_through(60);
+  EXPECT_EQ(app().fault(), FaultCode::none) << "0.049 rad from the plan is tolerated";
+  off.theta_rad(1) += 0.002;  // 0.051 rad: a frozen encoder or a jammed joint
+  io_.set_reading(off);
+  run_through(75);
+  EXPECT_EQ(app().state(), ControllerState::safe_hold);
+  EXPECT_EQ(app().fault(), FaultCode::following_error);
+  EXPECT_EQ(app().fault_tick(), 70U) << "at the next sample";
+  EXPECT_EQ(command_ticks().back(), 60U) << "the offending sample's command is not sent";
+}
+
+TEST_F(DigControllerAppTest, AStaleReadingOfACaughtUpSampleIsNoFollowingError) {
+  // After a stall of the host the loop runs its samples back to back on the last reading: the
+  // plan has moved on, the machine (stalled too) has not. Only a fresh reading is judged.
+  rig_ = std::make_unique<ControllerRig>(test_support::default_configuration());
+  app().start();
+  run_through(69);
+  hal::io::SensorReading off = rig_->start_reading();
+  off.theta_rad(1) += 0.06;
+  io_.set_reading(off);
+  run_tick(true);  // tick 70, a sample, caught up
+  EXPECT_EQ(app().fault(), FaultCode::none);
+  run_through(80);  // the next sample, on schedule
+  EXPECT_EQ(app().fault(), FaultCode::following_error);
+  EXPECT_EQ(app().fault_tick(), 80U);
 }
 
 TEST_F(DigControllerAppTest, AValueOutOfItsDbcRangeLatchesValueOutOfRange) {

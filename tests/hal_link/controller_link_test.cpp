@@ -146,9 +146,11 @@ TEST(ControllerLink, CommandsSyncsAndStatusReachThePlant) {
   nodes.plant.drain(in);
   EXPECT_TRUE(in.controller_status_seen);
   EXPECT_EQ(in.controller_state, hal::io::ControllerState::safe_hold);
+  EXPECT_EQ(in.controller_fault, FaultCode::sensor_timeout) << "and why";
   nodes.plant.drain(in);
   EXPECT_TRUE(in.controller_status_seen) << "the last status persists";
   EXPECT_EQ(in.controller_state, hal::io::ControllerState::safe_hold);
+  EXPECT_EQ(in.controller_fault, FaultCode::sensor_timeout);
   EXPECT_EQ(nodes.controller.sends().sent, 1U + 5U + 10U + 1U);
   EXPECT_EQ(nodes.controller.sends().unencodable, 0U);
 

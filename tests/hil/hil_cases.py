@@ -10,6 +10,8 @@ Cases: lockstep-homogeneous, lockstep-bilayered   (equal to excavator-sim to 1e-
        kill-plant        (controller in safe hold by its third tick without sensor frames)
        kill-controller   (plant's valves closed within 20 of its subintervals)
        bad-frames        (bad CRC, stale counter and foreign IDs rejected and counted; table met)
+       stop-controller   (SIGTERM mid-dig: no command after it, stop_requested on the bus, exit 6,
+                          the plant locked)
 """
 import argparse
 import csv
@@ -33,7 +35,7 @@ with open(os.path.join(ROOT, "tools", "common", "paper_reference.toml"), "rb") a
 SUMMARY_KEYS = ["scenario", "samples", "sample_period_s", "subinterval_s", "reduced_model",
                 "error_norm_over_n_rad", "paper_error_norm_over_n_rad", "max_abs_error_rad",
                 "max_tip_error_m", "soil_volume_m3", "max_abs_cylinder_force_N",
-                "heap_allocations_in_loop", "loop", "controller_machine"]
+                "heap_allocations_in_loop", "loop", "controller_machine", "sensor_set_latency_us"]
 LOOP_KEYS = ["ticks", "wakeup_latency_us", "compute_us", "subinterval_overruns", "sample_deadline_misses", "wall_s",
              "realtime_factor"]
 IFACE = os.environ.get("VCAN_SANDBOX_IFACE", "vcan0")
@@ -74,8 +76,8 @@ def load(path):
 
 
 def check_summary(summary, scenario):
-    check(list(summary) == SUMMARY_KEYS, "summary.json has excavator-sim's keys plus 'loop' and "
-                                         "'controller_machine', in order")
+    check(list(summary) == SUMMARY_KEYS, "summary.json has excavator-sim's keys plus 'loop', "
+                                         "'controller_machine' and 'sensor_set_latency_us', in order")
     check(summary["controller_machine"] == platform.machine(),
           f"controller_machine is this machine's ({summary['controller_machine']!r})")
     check(list(summary["loop"]) == LOOP_KEYS, "the loop object has exactly the documented keys (docs/RUNTIME.md)")
@@ -182,13 +184,17 @@ def case_realtime(args, scenario):
     check_bus_log(args, out, "realtime")
     loop = summary["loop"]
     check(loop["sample_deadline_misses"] == 0, "no control output was sent later than its 0.01 s sample")
+    latency = summary["sensor_set_latency_us"]
+    check(latency["commands"] >= 200 and 0 <= latency["p50"] <= latency["p99"] <= latency["max"],
+          f"the age of the commands' readings is measured: {latency['commands']} commands, p50 {latency['p50']:.0f} us, "
+          f"p99 {latency['p99']:.0f} us, max {latency['max']:.0f} us")
     print(f"  note: {loop['subinterval_overruns']} subinterval overruns (reported, not failed), wake-up latency "
           f"p50 {loop['wakeup_latency_us']['p50']} us, p99 {loop['wakeup_latency_us']['p99']} us")
 
 
-def killer(name, commands):
-    """Kills `name` once `commands` commands were on the bus (10 per 0.1 s of hold and dig)."""
-    return f"{os.path.join(ROOT, 'tests', 'hil', 'kill-after')} {commands} {name}"
+def killer(name, commands, signal="KILL"):
+    """Sends `name` `signal` once `commands` commands were on the bus (10 per 0.1 s of hold and dig)."""
+    return f"{os.path.join(ROOT, 'tests', 'hil', 'kill-after')} -s {signal} {commands} {name}"
 
 
 def case_kill_plant(args):
@@ -197,7 +203,7 @@ def case_kill_plant(args):
     c = load(os.path.join(out, "controller.json"))
     check(c["state"] == "safe_hold", "the controller ends in safe hold")
     check(c["fault"] == "sensor_timeout", f"its fault is sensor_timeout (got {c['fault']})")
-    gap = c["fault_tick"] - c["last_complete_sensor_tick"]
+    gap = c["fault_tick"] - c["last_complete_sensor_tick_before_fault"]
     on_schedule = gap - c["fault_catch_up_ticks"]
     check(on_schedule <= 3, f"safe hold by its third tick without sensor frames ({on_schedule} on-schedule ticks, "
                             f"{c['fault_catch_up_ticks']} caught-up ticks in between)")
@@ -230,6 +236,42 @@ def case_kill_controller(args):
     decoded = csv.DictReader(io.StringIO(trace(args, "decode", os.path.join(out, "bus.log"), "--csv", "--id", "711")))
     locked = [r for r in decoded if r["signal"] == "PlantState" and r["value"] == "2"]  # PlantState locked
     check(len(locked) > 0, "the plant said so on the bus (PlantStatus state locked)")
+
+
+def case_stop_controller(args):
+    """An orderly stop mid-dig (SIGTERM, as systemd or Ctrl-C sends it): the controller stops
+    commanding at its next tick, says why on the bus, exits 6, and the plant locks at once."""
+    out = os.path.join(args.work, "stop-controller")
+    run_dig(args, out, "lockstep", "homogeneous", during=killer("excavator-controller", 100, "TERM"),
+            expect_status=6)
+    with open(os.path.join(out, "during.out")) as f:
+        print("  ", f.read().strip())
+    c = load(os.path.join(out, "controller.json"))
+    check(c["state"] == "safe_hold", f"the controller ends in safe hold (got {c['state']})")
+    check(c["fault"] == "stop_requested", f"its fault is stop_requested (got {c['fault']})")
+    frames = check_bus_log(args, out, "lockstep")
+    commands_on_bus = sum(1 for f in frames if f["id_hex"] == "0x100")
+    check(100 <= commands_on_bus < 220, f"the dig was under way and did not end ({commands_on_bus} commands of 220)")
+    with open(os.path.join(out, "controller_samples.csv")) as f:
+        logged = list(csv.DictReader(f))
+    check(len(logged) == commands_on_bus, f"every command on the bus is one the controller logged "
+                                          f"({commands_on_bus} on the bus, {len(logged)} logged)")
+    last = int(float(logged[-1]["tick"])) + c["hold_start_tick"]
+    check(last <= c["fault_tick"], f"no command after the stop (last at tick {last}, stop at {c['fault_tick']})")
+    decoded = list(csv.DictReader(io.StringIO(trace(args, "decode", os.path.join(out, "bus.log"), "--csv",
+                                                    "--id", "710,711"))))
+    def values(message, signal):
+        return [r["value"] for r in decoded if r["message"] == message and r["signal"] == signal]
+    controller_faults = values("ControllerStatus", "FaultCode")
+    check(controller_faults and controller_faults[-1] == "12",
+          f"the controller's last status says stop_requested (FaultCode 12; got {controller_faults[-1:]})")
+    check(values("ControllerStatus", "ControllerState")[-1] == "5", "with ControllerState safe_hold (5)")
+    check(values("PlantStatus", "PlantState")[-1] == "2", "the plant's last status is locked (PlantState 2)")
+    p = load(os.path.join(out, "plant.json"))
+    print(f"  plant: exit {p['exit']}, lock_reason {p['lock_reason']}")
+    check(p["lock_step"] <= c["fault_tick"] - c["hold_start_tick"] + 20,
+          f"the plant locked right after the stop (plant step {p['lock_step']}, controller stopped at hold tick "
+          f"{c['fault_tick'] - c['hold_start_tick']})")
 
 
 def case_bad_frames(args):
@@ -266,6 +308,7 @@ def main():
         "kill-plant": lambda: case_kill_plant(args),
         "kill-controller": lambda: case_kill_controller(args),
         "bad-frames": lambda: case_bad_frames(args),
+        "stop-controller": lambda: case_stop_controller(args),
     }
     if args.case not in cases:
         parser.error(f"unknown case {args.case!r}; one of {', '.join(cases)}")

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <gtest/gtest.h>
 #include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include "tests/support/controller_rig.hpp"
@@ -74,6 +75,7 @@ class PlantNodeTest : public ::testing::Test {
     s.status_period_subintervals = kStatusPeriod;
     s.exit_after_lock_ns = kExitAfterLock_ns;
     s.max_steps = max_steps;
+    s.sensor_faults = settings_faults_;
     log_storage_.resize(static_cast<std::size_t>(max_steps) + 2);
     log_ = std::make_unique<PlantLog>(log_storage_);
     PlantNode node(*machine_, io_, *log_, clock_, ticker_, s);
@@ -109,6 +111,7 @@ class PlantNodeTest : public ::testing::Test {
   std::vector<PlantStepRecord> log_storage_;
   std::unique_ptr<PlantLog> log_;
   volatile std::sig_atomic_t stop_ = 0;
+  SensorFaults settings_faults_;  // none unless a test arms them
 };
 
 const hal::io::CylinderForces kZeroCommand = hal::io::CylinderForces::Zero();
@@ -142,6 +145,49 @@ TEST_F(PlantNodeTest, TheValvesStayClosedUntilTheFirstCommand) {
   ASSERT_NE(running, nullptr);
   EXPECT_EQ(running->drains_before, 26U) << "sent in the pass of drain 25";
   EXPECT_EQ(first_status(PlantState::locked), nullptr);
+}
+
+TEST_F(PlantNodeTest, ASensorSilenceOmitsExactlyItsSubintervalsCountedFromTheFirstCommand) {
+  // Commands at every drain from drain 5 on: the first opens the valves in the pass before
+  // step 6, so the schedule's origin is subinterval 5. Silence 10:3 omits the sets of
+  // subintervals 15, 16 and 17; the initial set (0) and all others go out.
+  for (std::uint64_t d = 5; d <= 40; ++d) io_.script_drain(d, PlantTraffic::command(kZeroCommand));
+  settings_faults_ = parse_sensor_silence("10:3", {});
+  run(PlantMode::realtime, 40);
+  std::vector<std::uint64_t> expected = count_up(0, 14);
+  const std::vector<std::uint64_t> rest = count_up(18, 40);
+  expected.insert(expected.end(), rest.begin(), rest.end());
+  EXPECT_EQ(published(), expected);
+}
+
+TEST_F(PlantNodeTest, FrozenEncodersKeepSendingTheAnglesOfOneSubinterval) {
+  // From 10 subintervals after the first command (drain 0: subinterval 0) the encoders report
+  // the angles of subinterval 10, while the machine, driven by zero force, sinks on.
+  for (std::uint64_t d = 0; d <= 30; ++d) io_.script_drain(d, PlantTraffic::command(kZeroCommand));
+  settings_faults_.freeze_encoders_after_subintervals = 10;
+  run(PlantMode::realtime, 30);
+  const auto& sent = io_.sensors_sent();
+  ASSERT_EQ(sent.size(), 31U) << "every set still goes out";
+  EXPECT_NE(sent[9].reading.theta_rad, sent[0].reading.theta_rad) << "before: the encoders follow the machine";
+  for (std::size_t s = 11; s <= 30; ++s) {
+    EXPECT_EQ(sent[s].reading.theta_rad, sent[10].reading.theta_rad) << "subinterval " << s << " is frozen";
+  }
+  const auto records = log_->records();
+  EXPECT_GT((records[30].state.theta_rad - records[10].state.theta_rad).cwiseAbs().maxCoeff(), 1e-4)
+      << "the machine itself moved on";
+}
+
+TEST(SensorFaultsTest, TheSilenceSpecIsTwoWholeNumbers) {
+  const SensorFaults f = parse_sensor_silence("500:3", {});
+  EXPECT_EQ(f.silence_after_subintervals, 500U);
+  EXPECT_EQ(f.silence_subintervals, 3U);
+  EXPECT_FALSE(f.silenced(499));
+  EXPECT_TRUE(f.silenced(500));
+  EXPECT_TRUE(f.silenced(502));
+  EXPECT_FALSE(f.silenced(503));
+  for (const char* bad : {"500", "500:", ":3", "a:3", "500:3x", "500:0", "-1:3", "500:3:1"}) {
+    EXPECT_THROW((void)parse_sensor_silence(bad, {}), std::invalid_argument) << bad;
+  }
 }
 
 TEST_F(PlantNodeTest, LocksAfterCommandTimeoutSubintervalsWithoutACommandAndExitsLater) {
@@ -196,12 +242,13 @@ TEST_F(PlantNodeTest, LocksAtOnceWhenTheControllerReportsSafeHold) {
   io_.script_drain(20, PlantTraffic::command(kZeroCommand));
   PlantTraffic safe_hold;
   safe_hold.controller_status = ControllerState::safe_hold;
+  safe_hold.controller_fault = FaultCode::sensor_timeout;
   io_.script_drain(25, safe_hold);
   io_.script_drain(30, PlantTraffic::command(kZeroCommand));  // too late: the lock is latched
   const PlantRunReport report = run(PlantMode::realtime, 10'000);
   EXPECT_EQ(report.lock_step, 25U) << "in the pass of drain 25, before step 26";
   EXPECT_EQ(report.quiet_subintervals_at_lock, 4) << "passes 21..24";
-  EXPECT_EQ(report.lock_reason, FaultCode::command_timeout);
+  EXPECT_EQ(report.lock_reason, FaultCode::sensor_timeout) << "the controller's reason";
   EXPECT_EQ(report.last_command_step, 20U) << "the command after the lock is not applied";
   EXPECT_EQ(report.exit, PlantExit::command_loss);
   EXPECT_EQ(machine_->steps(), 325U);

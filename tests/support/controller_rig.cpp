@@ -13,6 +13,15 @@ const config::DigConfiguration& default_configuration() {
   return defaults;
 }
 
+const config::DigConfiguration& stand_still_plant_configuration() {
+  static const config::DigConfiguration widened = [] {
+    config::DigConfiguration c = default_configuration();
+    c.runtime.following_error_limit_rad = 10.0;  // more than any joint's range of travel
+    return c;
+  }();
+  return widened;
+}
+
 std::unique_ptr<control::DesiredTrajectory> plan_stroke(const config::DigConfiguration& config,
                                                         config::Scenario scenario) {
   auto plan = std::make_unique<control::DesiredTrajectory>();  // a large table: heap, not stack

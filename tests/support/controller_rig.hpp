@@ -20,6 +20,12 @@ namespace excavator::test_support {
 /// config/default.toml as every program loads it without --config (loaded once).
 const config::DigConfiguration& default_configuration();
 
+/// The defaults for a scripted plant that stands still (tests/support/scripted_controller_io):
+/// its readings never follow the plan, so the following-error supervision
+/// (runtime.following_error_limit_rad) is widened beyond any joint's travel. The tests of that
+/// supervision use default_configuration().
+const config::DigConfiguration& stand_still_plant_configuration();
+
 /// The stroke of `scenario` planned on config.nominal. Throws std::runtime_error naming the
 /// planner's status when it cannot be planned.
 std::unique_ptr<control::DesiredTrajectory> plan_stroke(const config::DigConfiguration& config,

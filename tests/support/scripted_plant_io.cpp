@@ -29,6 +29,7 @@ void ScriptedPlantIo::drain(hal::io::PlantInputs& out) {
     if (t.controller_status) {
       sticky_.controller_status_seen = true;
       sticky_.controller_state = *t.controller_status;
+      sticky_.controller_fault = t.controller_fault;
     }
     sticky_.rejected_frames += t.rejected;
     sticky_.lost_frames += t.lost;
@@ -37,6 +38,7 @@ void ScriptedPlantIo::drain(hal::io::PlantInputs& out) {
   }
   out.controller_status_seen = sticky_.controller_status_seen;
   out.controller_state = sticky_.controller_state;
+  out.controller_fault = sticky_.controller_fault;
   out.rejected_frames = sticky_.rejected_frames;
   out.lost_frames = sticky_.lost_frames;
   ++drains_;

@@ -28,6 +28,7 @@ struct PlantTraffic {
   int syncs = 0;                     ///< SYNC frames received
   std::uint32_t last_sync_tick = 0;  ///< the latest one's tick
   std::optional<hal::io::ControllerState> controller_status;
+  hal::io::FaultCode controller_fault = hal::io::FaultCode::none;  ///< with controller_status
   std::uint32_t rejected = 0;
   hal::io::FaultCode rejection = hal::io::FaultCode::none;
   std::uint32_t lost = 0;

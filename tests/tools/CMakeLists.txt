@@ -49,3 +49,18 @@ set_tests_properties(tools_bench_cli PROPERTIES
   ENVIRONMENT "EXCAVATOR_BENCH_TOOL=${CMAKE_SOURCE_DIR}/tools/bench"
   LABELS "tools"
   TIMEOUT 120)
+
+# tools/trace plot (tools/excavator_trace/plot_signals.py) on the golden traces: the PNG's size,
+# E2E-rejected frames marked and not plotted (counted against stats --json), --signal, bad input.
+add_test(NAME tools_trace_plot
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_trace_plot.py)
+set_tests_properties(tools_trace_plot PROPERTIES
+  ENVIRONMENT "EXCAVATOR_TRACE=$<TARGET_FILE:excavator-trace>"
+  LABELS "tools"
+  TIMEOUT 120)
+
+# The sensor-set latency of excavator-hil-report on hand-built logs (tools/hil/sensor_set_latency).
+excavator_add_gtest(test_sensor_set_latency
+  SOURCES sensor_set_latency_test.cpp
+  LIBS excavator_sensor_set_latency
+  LABELS unit)

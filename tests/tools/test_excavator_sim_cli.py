@@ -209,6 +209,10 @@ class BadConfiguration(SimTestCase):
     def test_key_errors_name_the_line_of_the_key(self):
         self.assert_rejected("# heavier boom\n[model.boom]\n\nmass_kg = -5.0\n", "user.toml:4: key 'model.boom.mass_kg'")
 
+    def test_blackout_bound_below_the_sensor_timeout_is_rejected(self):
+        self.assert_rejected("[runtime]\nsensor_timeout_subintervals = 5\nsensor_blackout_subintervals = 4\n",
+                             "runtime.sensor_blackout_subintervals", "at least runtime.sensor_timeout_subintervals (5)")
+
     def test_unknown_key_names_its_line(self):
         self.assert_rejected("[model.boom]\nmass_kg = 1500.0\nmas_kg = 1500.0\n", "user.toml:3: unknown key")
 
@@ -319,6 +323,20 @@ class HostileConfiguration(SimTestCase):
                                 timeout=30)
         self.assert_exit(result, USAGE_ERROR)
         self.assertIn("timing.subinterval_s", result.stderr)
+
+    @unittest.skipUnless(PLANT, "EXCAVATOR_PLANT not set")
+    def test_bus_plant_refuses_malformed_sensor_faults(self):
+        # The test rig's options (tools/fault-campaign): refused before the bus is opened.
+        cases = [("--fault-silence-sensors", "500", "AFTER:COUNT"), ("--fault-silence-sensors", "500:0", "at least 1"),
+                 ("--fault-silence-sensors", "x:3", "AFTER must be a whole number"),
+                 ("--fault-freeze-encoders", "2.5", "whole number"), ("--fault-freeze-encoders", "-1", "whole number")]
+        for option, value, message in cases:
+            with self.subTest(option=option, value=value):
+                result = subprocess.run([PLANT, option, value, "--can", "no-such-can0"], capture_output=True,
+                                        text=True, timeout=30)
+                self.assert_exit(result, USAGE_ERROR)
+                self.assertIn(option, result.stderr)
+                self.assertIn(message, result.stderr)
 
 class GoodConfiguration(SimTestCase):
     def test_empty_file_is_the_defaults(self):

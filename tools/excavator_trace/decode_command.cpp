@@ -112,13 +112,14 @@ void write_decode_table(TraceReader& reader, const IdSelection& ids, std::ostrea
   }
 }
 
-void write_decode_csv(TraceReader& reader, const IdSelection& ids, std::ostream& out) {
+void write_decode_csv(TraceReader& reader, const IdSelection& ids, const SignalSelection& signals, std::ostream& out) {
   out << "t,id,message,signal,value,unit\n";
   FrameAnalyser analyser;
   LoggedFrame frame;
   while (reader.next(frame)) {
     const AnalysedFrame analysed = analyser.analyse(frame);
     if (!ids.selects(frame)) continue;
+    if (!signals.selects_all() && (analysed.message == nullptr || !signals.selects_any_of(*analysed.message))) continue;
     const std::string head = seconds_text(frame.timestamp_ns) + ",0x" + identifier_hex(frame) + "," +
                              std::string(message_label(frame, analysed)) + ",";
     if (analysed.message == nullptr) {
@@ -128,6 +129,7 @@ void write_decode_csv(TraceReader& reader, const IdSelection& ids, std::ostream&
     out << head << "e2e," << hal::protocol::to_string(analysed.e2e->status) << ",\n";
     if (!analysed.decoded) continue;
     for (std::size_t i = 0; i < analysed.message->signals.size(); ++i) {
+      if (!signals.selects(*analysed.message, i)) continue;
       const hal::protocol::SignalInfo& signal = analysed.message->signals[i];
       out << head << signal.name << ',' << physical_text(signal, analysed.decoded->physical[i]) << ',' << signal.unit
           << '\n';

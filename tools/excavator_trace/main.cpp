@@ -2,24 +2,28 @@
 // DBC. The log goes through hal/can/candump_log (the project's one reader of the format), the
 // meaning through the generated codec and hal/protocol's E2E receiver, so a trace reads here
 // exactly as the firmware would have read the bus. Scripts and tests read logs through its
-// `frames` and `stats --json` instead of parsing lines themselves.
+// `frames` and `stats --json` instead of parsing lines themselves. `monitor` reads a live
+// SocketCAN interface with the same analysis; `plot` is tools/trace's, drawn from `decode --csv`.
 #include <cmath>
 #include <fstream>
 #include <iostream>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <unistd.h>
 
 #include "firmware/program/dig_options.hpp"
 #include "firmware/program/program_main.hpp"
 #include "tools/excavator_trace/id_selection.hpp"
+#include "tools/excavator_trace/monitor_command.hpp"
 #include "tools/excavator_trace/replay_command.hpp"
+#include "tools/excavator_trace/signal_selection.hpp"
 #include "tools/excavator_trace/trace_commands.hpp"
 #include "tools/excavator_trace/trace_reader.hpp"
 
 namespace {
 
-constexpr const char* kUsage = R"(usage: excavator-trace decode LOG [--csv] [--id IDS]
+constexpr const char* kUsage = R"(usage: excavator-trace decode LOG [--csv [--signal NAMES]] [--id IDS]
        excavator-trace frames LOG [--id IDS]
        excavator-trace stats LOG [--json] [--id IDS]
        excavator-trace log LOG [--id IDS]
@@ -27,6 +31,8 @@ constexpr const char* kUsage = R"(usage: excavator-trace decode LOG [--csv] [--i
        excavator-trace diff A B [--id IDS]
        excavator-trace replay LOG --node controller|plant [--scenario NAME] [--config FILE]
                        [--reduced-model] [--out DIR]
+       excavator-trace monitor [--can IFACE] [--duration S] [--interval S]
+       tools/trace plot LOG [--signal NAME]... -o PNG   (drawn from decode --csv; see below)
 
 Reads LOG, a CAN bus log in the can-utils candump log format ("(1700000000.000000) vcan0
 100#58A58661793E1900", what candump -l/-L/-x, tools/dig, excavator-bus-recorder and
@@ -47,6 +53,10 @@ decode   one row per frame: t_s, iface, id, message, alive counter, E2E verdict,
          the wrong length has no signal rows. A frame that is no DBC message is one row
          with message foreign (error for error frames), signal `frame` and as value the
          frame as candump writes it (123#DEADBEEF, 1ABCDE12##1AABB, 20000080#...).
+  --signal NAMES  with --csv: only these signals, comma separated, each a DBC signal name
+         (Theta2: in every message that has it; PlantStatus.FaultCode: in that one); only the
+         frames of their messages are listed, each with its e2e row. An unknown name is exit
+         2, with every signal of the DBC listed.
 frames   one CSV row per frame, header t_s,iface,id_hex,kind,flags,dlc,len,data_hex,
          direction,wire_bits: t_s seconds with 6 decimals; id_hex as the log writes it
          (0x + 3 digits standard, 8 extended; an error frame's is 0x2... = CAN_ERR_FLAG |
@@ -103,6 +113,25 @@ replay   feeds one node of the dig, the controller or the plant, everything the 
                    (frames_compared, mismatches, share_reproduced, per stream counts, and
                    first_mismatch: null or {t, id, message, frame_in_stream, line, recorded,
                    replayed, signals: {name: [recorded, replayed]}})
+monitor  a live view of a SocketCAN interface (as can-utils' cansniffer): per signal of each
+         DBC message seen its last value accepted by E2E (with the unit; "!out_of_range"
+         beyond the DBC limits), the message's rate over the last interval (rate_Hz) beside
+         the DBC's (dbc_Hz), its frames, its last E2E verdict (as decode's) and the count of
+         every verdict; frames that are no DBC message one row per identifier (64 at most,
+         any further ones share the row "other"), with the last frame as candump writes it.
+         The verdicts start afresh: a message's first frame seen is `initial`. The header
+         counts frames and what the kernel dropped (receive queue full). On a terminal the
+         table is redrawn in place (ANSI) until Ctrl-C; when standard output is no terminal,
+         or with --duration, a plain table is printed every --interval seconds, a blank line
+         after each, and a last one at the end. No LOG: the frames come from the interface
+         (every kind, as excavator-bus-recorder receives them).
+  --can IFACE      the CAN interface (default vcan0; inside tools/vcan-sandbox vcan0 is up)
+  --duration S     end after S seconds (0 < S <= 86400); default: until SIGINT or SIGTERM
+  --interval S     seconds between tables, also the rates' window (0.05 <= S <= 3600; default 1)
+plot     not drawn by this program: `tools/trace plot LOG [--signal NAME]... -o PNG` (a
+         Python script with matplotlib, tools/excavator_trace/plot_signals.py) plots the
+         values of `decode --csv --signal` over time, one subplot per signal, in the DBC's
+         units; frames E2E rejected are not plotted as values (tools/trace plot --help).
 
 options:
   --id IDS   only these identifiers: hexadecimal, comma separated (--id 0x181,182); error
@@ -116,6 +145,9 @@ exit codes: 0 done (diff, replay: equal); 1 diff: the logs differ, replay: a fra
             "LOG:LINE: column C: reason"; replay then replays nothing), or a LOG replay cannot
             use (no frame of either node, mode not told); 4 LOG cannot be read or OUT cannot
             be written.
+            monitor: 0 the duration ended or SIGINT/SIGTERM came; 2 also IFACE is no CAN
+            interface (none of that name, not CAN, a kernel without CAN: the message says how
+            to get one); 5 IFACE exists but cannot be opened (down, a failing system call).
 )";
 
 void require_only(const excavator::program::CommandLine& cli, const std::string& command, const std::string& flag,
@@ -200,25 +232,73 @@ excavator::trace::ReplayOptions replay_options(const excavator::program::Command
   return options;
 }
 
+/// `monitor`: its options checked, then the live view on standard output.
+int run_monitor_command(const excavator::program::CommandLine& cli) {
+  using excavator::program::UsageError;
+  if (cli.positional().size() > 1) {
+    throw UsageError("monitor reads a CAN interface (--can IFACE), not a log: unexpected argument '" +
+                     cli.positional()[1] + "'");
+  }
+  for (const char* option : {"id", "out", "from", "to", "node", "scenario", "config"}) {
+    if (cli.value(option)) throw UsageError(std::string("--") + option + " does not apply to 'monitor'");
+  }
+  for (const char* flag : {"csv", "json", "reduced-model"}) {
+    if (cli.flag(flag)) throw UsageError(std::string("--") + flag + " does not apply to 'monitor'");
+  }
+  excavator::trace::MonitorOptions options;
+  options.interface_name = cli.value_or("can", "vcan0");
+  constexpr double kLongestDurationS = 86400.0;
+  constexpr double kShortestIntervalS = 0.05;
+  constexpr double kLongestIntervalS = 3600.0;
+  if (const auto duration_s = cli.number("duration")) {
+    if (!(*duration_s > 0.0 && *duration_s <= kLongestDurationS)) {
+      throw UsageError("--duration must be seconds in (0, 86400]");
+    }
+    options.duration_s = *duration_s;
+  }
+  if (const auto interval_s = cli.number("interval")) {
+    if (!(*interval_s >= kShortestIntervalS && *interval_s <= kLongestIntervalS)) {
+      throw UsageError("--interval must be seconds in [0.05, 3600]");
+    }
+    options.interval_s = *interval_s;
+  }
+  options.redraw_in_place = !options.duration_s && ::isatty(STDOUT_FILENO) == 1;
+  return excavator::trace::run_monitor(options, std::cout, std::cerr);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace excavator;
-  const program::ProgramInfo info{"excavator-trace",
-                                  kUsage,
-                                  {"id", "from", "to", "out", "node", "scenario", "config"},
-                                  {"csv", "json", "reduced-model"}};
+  const program::ProgramInfo info{
+      "excavator-trace",
+      kUsage,
+      {"id", "from", "to", "out", "node", "scenario", "config", "signal", "can", "duration", "interval"},
+      {"csv", "json", "reduced-model"}};
   std::ios::sync_with_stdio(false);  // large logs: no per-character sync with C stdio
   return program::run_program(info, argc, argv, [&info](const program::CommandLine& cli) {
     const auto& args = cli.positional();
     if (args.empty()) {
-      throw program::UsageError("a command is required: decode, frames, stats, log, cut, diff or replay");
+      throw program::UsageError("a command is required: decode, frames, stats, log, cut, diff, replay or monitor");
     }
     const std::string& command = args[0];
-    if (command != "decode" && command != "frames" && command != "stats" && command != "log" && command != "cut" &&
-        command != "diff" && command != "replay") {
-      throw program::UsageError("unknown command '" + command + "' (decode, frames, stats, log, cut, diff or replay)");
+    if (command == "plot") {
+      throw program::UsageError(
+          "plot is tools/trace plot LOG [--signal NAME]... -o PNG (matplotlib draws it from 'decode --csv')");
     }
+    if (command != "decode" && command != "frames" && command != "stats" && command != "log" && command != "cut" &&
+        command != "diff" && command != "replay" && command != "monitor") {
+      throw program::UsageError("unknown command '" + command +
+                                "' (decode, frames, stats, log, cut, diff, replay or monitor; plot is tools/trace's)");
+    }
+    for (const char* option : {"can", "duration", "interval"}) {
+      if (cli.value(option) && command != "monitor")
+        throw program::UsageError(std::string("--") + option + " applies to 'monitor' only");
+    }
+    if (cli.value("signal") && !(command == "decode" && cli.flag("csv"))) {
+      throw program::UsageError("--signal applies to 'decode --csv' only");
+    }
+    if (command == "monitor") return run_monitor_command(cli);
     const std::size_t logs = command == "diff" ? 2 : 1;
     if (args.size() < 1 + logs) {
       throw program::UsageError(
@@ -245,13 +325,15 @@ int main(int argc, char** argv) {
     const std::optional<trace::ReplayOptions> replay =
         command == "replay" ? std::optional(replay_options(cli)) : std::nullopt;
     const trace::IdSelection ids = cli.value("id") ? trace::IdSelection::parse(*cli.value("id")) : trace::IdSelection{};
+    const trace::SignalSelection signals =
+        cli.value("signal") ? trace::SignalSelection::parse(*cli.value("signal")) : trace::SignalSelection{};
 
     const trace::TimeWindow window = command == "cut" ? time_window(cli) : trace::TimeWindow{};
     InputLog first(args[1]);
     trace::TraceReader& reader = first.reader();
     try {
       if (command == "decode" && cli.flag("csv")) {
-        trace::write_decode_csv(reader, ids, std::cout);
+        trace::write_decode_csv(reader, ids, signals, std::cout);
       } else if (command == "decode") {
         trace::write_decode_table(reader, ids, std::cout);
       } else if (command == "frames") {

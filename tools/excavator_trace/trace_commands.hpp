@@ -7,6 +7,7 @@
 #include <ostream>
 
 #include "tools/excavator_trace/id_selection.hpp"
+#include "tools/excavator_trace/signal_selection.hpp"
 #include "tools/excavator_trace/trace_reader.hpp"
 
 namespace excavator::trace {
@@ -18,7 +19,9 @@ void write_decode_table(TraceReader& reader, const IdSelection& ids, std::ostrea
 
 /// `decode --csv`: long form "t,id,message,signal,value,unit": per DBC frame a row `e2e` with
 /// the verdict, then one row per signal; per other frame one row `frame` with its candump text.
-void write_decode_csv(TraceReader& reader, const IdSelection& ids, std::ostream& out);
+/// With a selection of `signals` (--signal), only the frames of messages that have one of them,
+/// each with its `e2e` row and the rows of the selected signals; no other frame.
+void write_decode_csv(TraceReader& reader, const IdSelection& ids, const SignalSelection& signals, std::ostream& out);
 
 /// `frames`: "t_s,iface,id_hex,kind,flags,dlc,len,data_hex,direction,wire_bits", one row per frame.
 void write_frames_csv(TraceReader& reader, const IdSelection& ids, std::ostream& out);

@@ -9,6 +9,7 @@
 // went out (both processes read the same CLOCK_MONOTONIC).
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "firmware/config/config_file.hpp"
 #include "firmware/control/desired_trajectory.hpp"
@@ -21,6 +22,7 @@
 #include "plant_sim/plant_log_file.hpp"
 #include "tools/common/dig_report.hpp"
 #include "tools/common/paper_reference.hpp"
+#include "tools/hil/sensor_set_latency.hpp"
 
 namespace {
 
@@ -28,8 +30,9 @@ constexpr const char* kUsage = R"(usage: excavator-hil-report --run DIR [--mode 
                             [--scenario homogeneous|bilayered|free] [--config FILE]
                             [--reduced-model] [--out DIR] [--check] [--quiet]
 
-Builds DIR/trajectory.csv and DIR/summary.json (the keys of excavator-sim's, plus "loop"
-and "controller_machine", the processor the controller ran on)
+Builds DIR/trajectory.csv and DIR/summary.json (the keys of excavator-sim's, plus "loop",
+"controller_machine", the processor the controller ran on, and "sensor_set_latency_us", the
+age of the readings the commands were computed from: commands, p50, p99, max; null in lockstep)
 from DIR/controller_samples.csv, DIR/controller.json and DIR/plant_steps.csv written by
 excavator-controller --out DIR and excavator-plant --out DIR. Give the same --scenario,
 --config and --reduced-model as the run had.
@@ -165,10 +168,25 @@ int main(int argc, char** argv) {
     const std::filesystem::path out = cli.value_or("out", dir.string());
     std::filesystem::create_directories(out);
     tools::write_trajectory_csv(out, rows);
-    tools::write_summary_json(out, s, [&figures](program::JsonWriter& json) {
+    // In real time both logs are on the machine's CLOCK_MONOTONIC; a lockstep run's plant log is
+    // on machine time, so there is no latency to speak of there.
+    const std::optional<tools::SensorSetLatency> latency =
+        mode == "realtime" ? std::optional(tools::sensor_set_latency(controller, plant)) : std::nullopt;
+    tools::write_summary_json(out, s, [&figures, &latency](program::JsonWriter& json) {
       json.key("loop");
       program::write_json_value(json, *figures.loop);
       json.key("controller_machine").string(figures.controller_machine);
+      json.key("sensor_set_latency_us");
+      if (latency) {
+        json.begin_object();
+        json.key("commands").integer(latency->commands);
+        json.key("p50").number(latency->p50_us, 6);
+        json.key("p99").number(latency->p99_us, 6);
+        json.key("max").number(latency->max_us, 6);
+        json.end_object();
+      } else {
+        json.null();
+      }
     });
     if (!cli.flag("quiet")) tools::print_error_table(std::cout, s);
     if (cli.flag("check") && !tools::meets_paper_table(s)) return 1;
