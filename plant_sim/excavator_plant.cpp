@@ -15,6 +15,7 @@ ExcavatorPlant::ExcavatorPlant(const config::PlantConfig& config, const model::S
       soil_(soil),
       bucket_{config.model.bucket_width_m, config.model.bucket_volume_m3},
       limits_(model::cylinder_force_limits(config.model.hydraulics)),
+      geometry_trig_(model::geometry_trig(config.model)),
       subinterval_s_(subinterval_s),
       noise_rng_(config.noise_seed),
       noise_(0.0, 1.0) {
@@ -51,10 +52,11 @@ JointVector ExcavatorPlant::applied_torque_Nm() const {
 ExcavatorPlant::Derivative ExcavatorPlant::derivative(const MachineState& s, const model::LinkAngleTrig& link,
                                                       const model::ChainCoefficients& chain) const {
   const model::ExcavatorParameters& p = config_.model;
-  const model::CylinderState cylinders = model::cylinder_state(p.hydraulics, s.theta_rad);
+  const model::ConfigurationTrig trig{link, model::link_pair_trig(link, model::PairSines::computed)};
+  const model::CylinderState cylinders =
+      model::cylinder_state(p.hydraulics, model::pin_angle_trig(geometry_trig_, trig));
   JointVector torque = cylinders.moment_arm_m.cwiseProduct(force_acting(s));
   torque.noalias() += model::tip_jacobian(p, link).transpose() * reaction_.force_on_tip_N;
-  const model::ConfigurationTrig trig{link, model::link_pair_trig(link, model::PairSines::computed)};
   Derivative d;
   d.theta_dot_rad_s = s.theta_dot_rad_s;
   d.theta_ddot_rad_s2 = model::forward_dynamics_rad_s2(p, chain, trig, s.theta_dot_rad_s, torque);
@@ -69,8 +71,7 @@ ExcavatorPlant::Derivative ExcavatorPlant::derivative(const MachineState& s, con
 void ExcavatorPlant::update_pose() {
   pose_link_ = model::link_angle_trig(state_.theta_rad);
   tip_m_ = model::tip_position_m(config_.model, pose_link_);
-  cutting_direction_ =
-      model::bucket_cutting_direction(model::bucket_angle_rad(pose_link_), config_.model.bucket_attack_offset_rad);
+  cutting_direction_ = model::bucket_cutting_direction(pose_link_, geometry_trig_);
 }
 
 void ExcavatorPlant::update_soil_reaction() {
@@ -94,7 +95,10 @@ void ExcavatorPlant::step() {
   };
   // The soil in the bucket is held through the subinterval, and with it the chain's coefficients.
   const model::ChainCoefficients chain = model::chain_coefficients(config_.model, cut_.mass_kg);
-  auto derivative_at = [&](const MachineState& s) { return derivative(s, model::link_angle_trig(s.theta_rad), chain); };
+  // The stages lie h·θ̇ (about 1e-3 rad) from the start: their tables are turned from its table.
+  auto derivative_at = [&](const MachineState& s) {
+    return derivative(s, model::link_angle_trig_near(pose_link_, s.theta_rad), chain);
+  };
   const Derivative k1 = derivative(state_, pose_link_, chain);  // the table of the pose the last step reached
   const Derivative k2 = derivative_at(advanced(state_, k1, 0.5 * h));
   const Derivative k3 = derivative_at(advanced(state_, k2, 0.5 * h));

@@ -16,10 +16,9 @@
 /// (the noise is a seeded std::mt19937). step() does not allocate.
 ///
 /// Cost: each RK4 stage computes the sines and cosines of its configuration once and shares
-/// them between Jᵀ, D, C and G (configuration_trig.hpp); the pose a step ends at keeps its
+/// them between Γ, Jᵀ, D, C and G (configuration_trig.hpp); the pose a step ends at keeps its
 /// table, tip and cutting direction for the soil, the force sensor and the next step's first
-/// stage, and the command is saturated once when it is set. None of this changes a bit of the
-/// result (docs/PERFORMANCE.md).
+/// stage, and the command is saturated once when it is set.
 #include <cstdint>
 #include <random>
 
@@ -100,6 +99,7 @@ class ExcavatorPlant {
   model::SoilProfile soil_;
   model::BucketCapacity bucket_;
   model::CylinderForceLimits limits_;
+  model::GeometryTrig geometry_trig_;  ///< the plant machine's constant angles
   double subinterval_s_;
   MachineState state_;
   CylinderForces saturated_command_N_ = CylinderForces::Zero();  ///< the held command, within the limits

@@ -111,18 +111,26 @@ int main(int argc, char** argv) {
     std::vector<plant::PlantStepRecord> log_storage(static_cast<std::size_t>(settings.max_steps + 2));
     plant::PlantLog log(log_storage);
 
+    // The real-time set-up (memory locking: every page touched, slow under user-mode Linux)
+    // before the bus is opened: a lockstep controller starts as soon as this socket exists
+    // (tools/hil/run-on-bus), and its first SYNC is then answered at once instead of after it.
+    const hal::os::RealtimeSetupReport rt = hal::os::prepare_realtime_process(fifo_priority);
+    if (!rt.warnings.empty()) std::cerr << "excavator-plant: warning: " << rt.warnings;
+
     const std::string& iface = options.iface;
     std::unique_ptr<hal::can::SocketCanBus> bus = program::open_bus(iface, hal::link::kPlantListensTo);
     hal::os::MonotonicClock clock;
     hal::link::PlantLink link(*bus, clock);
     hal::os::PeriodicTimer ticker;
     plant::PlantNode node(machine, link, log, clock, ticker, settings);
-
-    const hal::os::RealtimeSetupReport rt = hal::os::prepare_realtime_process(fifo_priority);
-    if (!rt.warnings.empty()) std::cerr << "excavator-plant: warning: " << rt.warnings;
     hal::os::install_stop_signals();
 
     const plant::PlantRunReport report = node.run(&hal::os::g_stop_requested);
+    // The controller still runs its last tick on the answer just sent. On one CPU at the same
+    // SCHED_FIFO priority (lockstep inside tools/vcan-sandbox) it would wait until this
+    // process had written its files (about 40 ms under user-mode Linux, a quarter of a
+    // lockstep loop): let it go first.
+    clock.yield();
 
     if (!cli.flag("quiet")) {
       std::cout << "excavator-plant: " << machine.steps() << " subintervals, ended " << plant::to_string(report.exit)

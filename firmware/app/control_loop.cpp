@@ -56,11 +56,16 @@ std::uint64_t run_realtime(const LoopSettings& s, LoopClock& clock, ControllerIo
   return tick;
 }
 
-// One in kComputeSampleEvery lockstep samples reads the clock a second time, after the
-// control step, to measure its compute time: the statistics stay representative while a
-// sample period costs one clock read, not two (a clock read is a system call on some targets,
-// 40-100 us inside user-mode Linux).
-constexpr std::uint64_t kComputeSampleEvery = 16;
+// The lockstep loop reads the clock where wall time matters, not once per sample (a clock
+// read is a system call on some targets, 40-100 us inside user-mode Linux): after a wait that
+// ended without the set (the plant's silence: the reply timeout, and the heartbeat timeout of
+// a plant that does not appear), in safe hold, and on one sample in kStatisticsEvery for the
+// loop statistics: at that sample's boundary and at the next one (the wall time of one
+// sample period, wakeup_latency_us) and after its control step (compute_us). Between reads
+// `now_ns` is the last reading: a wait's budget (deadline - now) is still the whole reply
+// timeout for the first wait after a request, so the supervision of the plant's silence is
+// unchanged. The log's time is the machine's (controller_log.hpp).
+constexpr std::uint64_t kStatisticsEvery = 16;
 
 std::uint64_t run_lockstep(const LoopSettings& s, LoopClock& clock, ControllerIo& io, const LoopApp& app,
                            LoopStatistics& stats, const volatile std::sig_atomic_t* stop) {
@@ -69,7 +74,7 @@ std::uint64_t run_lockstep(const LoopSettings& s, LoopClock& clock, ControllerIo
   std::uint64_t tick = 0;             // loop ticks, including those spent waiting for the plant
   std::uint32_t plant_tick = 0;       // the plant subinterval whose sensors come next
   std::uint32_t requested_up_to = 0;  // highest SYNC tick sent
-  std::uint64_t samples = 0;
+  std::uint64_t sample_boundaries = 0;
   std::int64_t now_ns = clock.now_ns();
   std::int64_t requested_ns = now_ns;
   std::int64_t previous_sample_ns = -1;
@@ -111,25 +116,30 @@ std::uint64_t run_lockstep(const LoopSettings& s, LoopClock& clock, ControllerIo
     } else {
       io.read_sensors(sensors);
     }
-    // The clock is read once per sample period, when the sample's sensors are in: the ticks
-    // between samples reuse it. The time between two such reads is the sample period's wall
-    // time (SYNC burst, the plant's answer, the control step), the lockstep "wake-up latency".
-    const bool sample_boundary = plant_tick % per_sample == 0;
-    if (sample_boundary) {
-      now_ns = clock.now_ns();
-      if (plant_moved_on && previous_sample_ns >= 0) {
-        stats.wakeup_latency_us.record(static_cast<double>(now_ns - previous_sample_ns) / kNsPerUs);
+    // Statistics on one sample in kStatisticsEvery: the clock at its boundary (when its
+    // sensors are in) and at the next boundary is that sample period's wall time (the command
+    // and SYNC burst out, the plant's answer, the control step), the lockstep "wake-up latency".
+    bool timed_sample = false;
+    if (plant_tick % per_sample == 0) {
+      const std::uint64_t phase = sample_boundaries++ % kStatisticsEvery;
+      if (phase <= 1) {
+        now_ns = clock.now_ns();
+        if (phase == 1 && plant_moved_on && previous_sample_ns >= 0) {
+          stats.wakeup_latency_us.record(static_cast<double>(now_ns - previous_sample_ns) / kNsPerUs);
+        }
+        timed_sample = phase == 0 && plant_moved_on;
+        previous_sample_ns = timed_sample ? now_ns : -1;
       }
-      previous_sample_ns = plant_moved_on ? now_ns : -1;
     }
     const TickActions actions = app.on_tick(tick, sensors, now_ns, false);
     send_actions(actions, io, app, 0);
     if (actions.sample_tick) {
-      if (samples++ % kComputeSampleEvery == 0) {
+      if (timed_sample) {
         const std::int64_t end_ns = clock.now_ns();
         stats.compute_us.record(static_cast<double>(end_ns - now_ns) / kNsPerUs);
       }
-      app.on_command_sent(now_ns);
+      // The machine's time of the sensor set this command answers, as the plant logs it.
+      app.on_command_sent(static_cast<std::int64_t>(plant_tick) * s.subinterval_ns);
     }
     ++stats.ticks;
     const ControllerState after = app.state();

@@ -9,7 +9,9 @@
 /// SYNC(k+1)..SYNC(k+N) in the same bus call as the command, then runs tick k+1..k+N as the
 /// plant's sensor sets arrive (the burst waits at most runtime.lockstep_reply_timeout_s; a
 /// missing answer counts as missing sensors): deterministic, one round trip per sample, and
-/// one clock read per sample (a compute-time read on every 16th).
+/// no clock read per sample: the clock is read after a wait that brought nothing (the plant's
+/// silence), in safe hold and, for the statistics, on one sample in 16 (three reads). The
+/// commands' log time is the machine's: plant subinterval x subinterval.
 ///
 /// No allocation and no OS call of its own: everything goes through LoopClock and ControllerIo.
 #include <csignal>

@@ -17,7 +17,9 @@ struct ControllerSampleRecord {
   std::int64_t plan_sample = 0;  ///< plan sample k (−1 during the hold)
   std::uint64_t tick = 0;        ///< controller tick of the sample (from the start of the hold)
   std::int64_t source_tick = 0;  ///< plant subinterval of the reading used
-  std::int64_t time_ns = 0;      ///< loop clock when the command was sent
+  /// Real time: the loop clock when the command was sent. Lockstep: the machine's time of
+  /// the reading used, source subinterval x subinterval (the time plant_steps.csv gives it).
+  std::int64_t time_ns = 0;
   hal::io::ControllerState state = hal::io::ControllerState::hold;
   control::JointMeasurement measured;
   control::ControlOutput output;

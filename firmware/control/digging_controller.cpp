@@ -25,7 +25,10 @@ bool invertible(const model::CylinderState& c) {
 }  // namespace
 
 DiggingController::DiggingController(const model::ExcavatorParameters& nominal, const ControllerSettings& settings)
-    : nominal_(nominal), settings_(settings), limits_(model::cylinder_force_limits(nominal.hydraulics)) {}
+    : nominal_(nominal),
+      settings_(settings),
+      limits_(model::cylinder_force_limits(nominal.hydraulics)),
+      geometry_trig_(model::geometry_trig(nominal)) {}
 
 ControlOutput DiggingController::step(const TrajectorySample& desired, const JointMeasurement& measured) const {
   return evaluate(desired, measured, nullptr, true);
@@ -41,33 +44,39 @@ ControlOutput DiggingController::evaluate(const TrajectorySample& desired, const
                                           const JointVector* correction_rad_s2, bool saturate) const {
   ControlOutput out;
   const double payload_kg = desired.expected_payload_kg;
-  const model::CylinderState cyl_d = model::cylinder_state(nominal_.hydraulics, desired.theta_rad);
-  const model::CylinderState cyl = model::cylinder_state(nominal_.hydraulics, measured.theta_rad);
+  // The sines and cosines of θd (3 sincos calls) and of θ (turned from θd's by the tracking
+  // error, no call), shared by Γ, D, C, G, the Jacobian and the sensor's frame
+  // (configuration_trig.hpp).
+  const model::ConfigurationTrig trig_d = model::configuration_trig(desired.theta_rad, model::PairSines::computed);
+  const model::LinkAngleTrig link = model::link_angle_trig_near(trig_d.link, measured.theta_rad);
+  const model::ConfigurationTrig trig{link, model::link_pair_trig(link, model::PairSines::computed)};
+  const model::CylinderState cyl_d =
+      model::cylinder_state(nominal_.hydraulics, model::pin_angle_trig(geometry_trig_, trig_d));
+  const model::CylinderState cyl =
+      model::cylinder_state(nominal_.hydraulics, model::pin_angle_trig(geometry_trig_, trig));
   if (!invertible(cyl_d) || !invertible(cyl)) {
     out.status = ControlStatus::actuator_singular;
     return out;  // zero force command: the caller's safe reaction decides what to hold
   }
 
-  // Primary controller, Eq. (7). The sines and cosines of θd are computed once and shared by
-  // D, C, G and the Jacobian (configuration_trig.hpp); C's sines only for the full model.
-  const model::ConfigurationTrig trig_d =
-      model::configuration_trig(desired.theta_rad, model::pair_sines_for(settings_.coriolis));
+  // Primary controller, Eq. (7).
   const model::ChainCoefficients chain = model::chain_coefficients(nominal_, payload_kg);  // θd and θ alike
-  const model::RigidBodyTerms plan =
-      model::rigid_body_terms(chain, trig_d, desired.theta_dot_rad_s, settings_.coriolis);
   const model::TipJacobian jacobian_d = model::tip_jacobian(nominal_, trig_d.link);
   const JointVector load_d = -(jacobian_d.transpose() * desired.expected_force_on_tip_N);
-  JointVector tau_ff = plan.gravity_G_Nm + model::friction_torque_Nm(nominal_, desired.theta_dot_rad_s) + load_d;
-  tau_ff.noalias() += plan.inertia_D * desired.theta_ddot_rad_s2;
-  tau_ff.noalias() += plan.coriolis_C * desired.theta_dot_rad_s;
+  // D·θ̈d and C·θ̇d as products through the chain's structure, without forming D or C.
+  JointVector tau_ff = model::gravity_torque_Nm(chain, trig_d) +
+                       model::friction_torque_Nm(nominal_, desired.theta_dot_rad_s) + load_d +
+                       model::inertia_times(chain, trig_d, desired.theta_ddot_rad_s2);
+  if (settings_.coriolis == model::CoriolisModel::full) {
+    tau_ff += model::coriolis_torque_Nm(chain, trig_d, desired.theta_dot_rad_s);
+  }
   // Γ is diagonal: Γ⁻¹ is one division per joint.
   const model::CylinderForces u_primary = tau_ff.cwiseQuotient(cyl_d.moment_arm_m);
 
-  // Secondary PD position–force controller, Eq. (10). At θ only D and the Jacobian are
-  // needed: the differences' cosines, no sines. The sensor's frame turns with θ234 = φ4.
-  const model::ConfigurationTrig trig = model::configuration_trig(measured.theta_rad, model::PairSines::omitted);
-  const PlaneVector force = model::sensor_to_tip_force(measured.bucket_force, model::bucket_angle_rad(trig.link),
-                                                       nominal_.bucket_attack_offset_rad);
+  // Secondary PD position–force controller, Eq. (10). At θ only D and the Jacobian are needed.
+  // The sensor's frame turns with θ234 = φ4.
+  const PlaneVector force =
+      model::sensor_to_tip_force(measured.bucket_force, model::bucket_cutting_direction(trig.link, geometry_trig_));
   const model::TipJacobian jacobian = model::tip_jacobian(nominal_, trig.link);
   const JointVector load = -(jacobian.transpose() * force);
   const JointVector e = measured.theta_rad - desired.theta_rad;
@@ -76,9 +85,8 @@ ControlOutput DiggingController::evaluate(const TrajectorySample& desired, const
       correction_rad_s2 != nullptr
           ? *correction_rad_s2
           : JointVector(-settings_.gains.kp_1_s2.cwiseProduct(e) - settings_.gains.kv_1_s.cwiseProduct(e_dot));
-  const model::JointMatrix inertia = model::inertia_matrix_D(chain, trig);
-  JointVector tau_secondary = -settings_.gains.kf.cwiseProduct(load - load_d);
-  tau_secondary.noalias() += inertia * pd_accel;
+  const JointVector tau_secondary =
+      -settings_.gains.kf.cwiseProduct(load - load_d) + model::inertia_times(chain, trig, pd_accel);
   const model::CylinderForces u_secondary = tau_secondary.cwiseQuotient(cyl.moment_arm_m);
 
   // Total input, Eq. (11), within what the cylinders can push or pull.

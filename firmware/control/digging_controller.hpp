@@ -87,6 +87,7 @@ class DiggingController {
   const model::ExcavatorParameters& nominal_;
   ControllerSettings settings_;
   model::CylinderForceLimits limits_;
+  model::GeometryTrig geometry_trig_;  ///< the nominal machine's constant angles, computed once
 };
 
 /// Smallest |Γ_ii| (m) the controller will invert; below it the actuator is treated as singular.

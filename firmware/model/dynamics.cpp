@@ -136,6 +136,35 @@ JointMatrix inertia_matrix_D(const ChainCoefficients& chain, const Configuration
   return congruence_with_s(link_frame_inertia(chain, trig));
 }
 
+JointVector inertia_times(const ChainCoefficients& chain, const ConfigurationTrig& trig, const JointVector& v) {
+  const JointMatrix m = link_frame_inertia(chain, trig);
+  const JointVector w = link_rates(v);  // S·v
+  JointVector mw;
+  mw.noalias() = m * w;
+  return transpose_s_times(mw);
+}
+
+JointVector coriolis_torque_Nm(const ChainCoefficients& chain, const ConfigurationTrig& trig,
+                               const JointVector& theta_dot_rad_s) {
+  const JointVector omega = link_rates(theta_dot_rad_s);
+  const JointVector s = trig.pair.has_sines ? trig.pair.sin : pair_sines(trig.link);
+  const JointMatrix& k = chain.k;
+  // (C_φ·ω)_i = Σ_j k_ij·sin(φi − φj)·ω_j²; the diagonal terms vanish (sin 0 = 0).
+  const JointVector w2 = omega.cwiseProduct(omega);
+  const JointVector c_omega(k(0, 1) * s(0) * w2(1) + k(0, 2) * s(1) * w2(2),
+                            k(1, 2) * s(2) * w2(2) - k(1, 0) * s(0) * w2(0),
+                            -(k(2, 0) * s(1) * w2(0) + k(2, 1) * s(2) * w2(1)));
+  return transpose_s_times(c_omega);
+}
+
+JointVector gravity_torque_Nm(const ChainCoefficients& chain, const ConfigurationTrig& trig) {
+  JointVector g_phi;
+  for (int i = 0; i < kJoints; ++i) {
+    g_phi(i) = chain.gravity_m_s2 * chain.gravity_moment_kg_m(i) * trig.link.cos(i);
+  }
+  return transpose_s_times(g_phi);
+}
+
 JointVector friction_torque_Nm(const ExcavatorParameters& p, const JointVector& theta_dot_rad_s) {
   return p.viscous_friction_Nms_rad.cwiseProduct(theta_dot_rad_s);
 }
@@ -153,11 +182,13 @@ JointVector inverse_dynamics_Nm(const ExcavatorParameters& p, const JointVector&
 JointVector forward_dynamics_rad_s2(const ExcavatorParameters& p, const ChainCoefficients& chain,
                                     const ConfigurationTrig& trig, const JointVector& theta_dot_rad_s,
                                     const JointVector& torque_Nm) {
-  const RigidBodyTerms t = rigid_body_terms(chain, trig, theta_dot_rad_s);
-  JointVector rhs = torque_Nm - t.gravity_G_Nm - friction_torque_Nm(p, theta_dot_rad_s);
-  rhs.noalias() -= t.coriolis_C * theta_dot_rad_s;
-  // D is symmetric positive definite: LLᵀ is the cheapest stable solve.
-  return solve_positive_definite(t.inertia_D, rhs);
+  // D is formed for the solve; C only ever appears as C·θ̇.
+  const JointVector rhs = torque_Nm - gravity_torque_Nm(chain, trig) - friction_torque_Nm(p, theta_dot_rad_s) -
+                          coriolis_torque_Nm(chain, trig, theta_dot_rad_s);
+  const JointMatrix d = inertia_matrix_D(chain, trig);
+  // D is symmetric positive definite and well conditioned (below 3000 over the joint box): the
+  // closed form loses nothing that matters and has the shortest chain of dependent operations.
+  return solve_positive_definite_closed_form(d, rhs);
 }
 
 JointVector forward_dynamics_rad_s2(const ExcavatorParameters& p, const JointVector& theta_rad,

@@ -59,6 +59,17 @@ struct ChainCoefficients {
 /// D alone (the differences' cosines suffice): bit for bit rigid_body_terms(…).inertia_D.
 [[nodiscard]] JointMatrix inertia_matrix_D(const ChainCoefficients& chain, const ConfigurationTrig& trig);
 
+/// The three products the computed-torque law needs, each without forming its matrix: through
+/// the chain's structure D·v = Sᵀ·(M·(S·v)), C·θ̇ = Sᵀ·(C_φ·ω) with ω = S·θ̇, G = Sᵀ·G_φ, so
+/// the congruences Sᵀ·M·S and Sᵀ·C_φ·S (36 additions each) are never summed. They agree with
+/// the products of rigid_body_terms()' matrices within a few units in the last place (a
+/// different order of the same sums). C's sines are computed when the table lacks them.
+[[nodiscard]] JointVector inertia_times(const ChainCoefficients& chain, const ConfigurationTrig& trig,
+                                        const JointVector& v);
+[[nodiscard]] JointVector coriolis_torque_Nm(const ChainCoefficients& chain, const ConfigurationTrig& trig,
+                                             const JointVector& theta_dot_rad_s);
+[[nodiscard]] JointVector gravity_torque_Nm(const ChainCoefficients& chain, const ConfigurationTrig& trig);
+
 /// β·θ̇, N·m.
 [[nodiscard]] JointVector friction_torque_Nm(const ExcavatorParameters& p, const JointVector& theta_dot_rad_s);
 
@@ -73,8 +84,8 @@ struct ChainCoefficients {
                                                   const JointVector& theta_dot_rad_s, const JointVector& torque_Nm,
                                                   double payload_kg);
 
-/// The same from the chain's coefficients and the table of θ. D⁻¹ is applied by the Cholesky
-/// solve of positive_definite_solve.hpp, bit for bit Eigen's LLT.
+/// The same from the chain's coefficients and the table of θ. D⁻¹ is applied in closed form
+/// (positive_definite_solve.hpp), within cond(D)·ε of the LLT solve.
 [[nodiscard]] JointVector forward_dynamics_rad_s2(const ExcavatorParameters& p, const ChainCoefficients& chain,
                                                   const ConfigurationTrig& trig, const JointVector& theta_dot_rad_s,
                                                   const JointVector& torque_Nm);

@@ -13,21 +13,21 @@ struct LengthAndRate {
   double dlength_dtheta_m = 0.0;
 };
 
-LengthAndRate lever_cylinder(const LeverCylinderGeometry& g, double theta_rad) {
+// `cos_angle`, `sin_angle`: of θ + the pin angle offset.
+LengthAndRate lever_cylinder(const LeverCylinderGeometry& g, double cos_angle, double sin_angle) {
   const double ra = g.base_pin_radius_m;
   const double rb = g.rod_pin_radius_m;
-  const double angle = theta_rad + g.pin_angle_offset_rad;
-  const double length = std::sqrt(ra * ra + rb * rb - 2.0 * ra * rb * std::cos(angle));
+  const double length = std::sqrt(ra * ra + rb * rb - 2.0 * ra * rb * cos_angle);
   if (!(length > 0.0)) return {};
-  return {true, length, ra * rb * std::sin(angle) / length};
+  return {true, length, ra * rb * sin_angle / length};
 }
 
 double cross(const PlaneVector& a, const PlaneVector& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-LengthAndRate bucket_linkage(const BucketLinkageGeometry& g, double theta4_rad) {
-  const double pin_angle = theta4_rad + g.bucket_pin_angle_rad;
-  const PlaneVector k = g.bucket_pin_radius_m * PlaneVector(std::cos(pin_angle), std::sin(pin_angle));
-  const PlaneVector k_rate = g.bucket_pin_radius_m * PlaneVector(-std::sin(pin_angle), std::cos(pin_angle));
+// `cos_pin`, `sin_pin`: of θ4 + the bucket pin angle.
+LengthAndRate bucket_linkage(const BucketLinkageGeometry& g, double cos_pin, double sin_pin) {
+  const PlaneVector k = g.bucket_pin_radius_m * PlaneVector(cos_pin, sin_pin);
+  const PlaneVector k_rate = g.bucket_pin_radius_m * PlaneVector(-sin_pin, cos_pin);
   // H is where the rocker circle (centre I) meets the coupler circle (centre K).
   const PlaneVector ik = k - g.rocker_pivot_m;
   const double d = ik.norm();
@@ -78,10 +78,30 @@ int saturate_cylinder_forces(const CylinderForceLimits& limits, CylinderForces& 
   return clamped;
 }
 
-CylinderState cylinder_state(const HydraulicParameters& h, const JointVector& theta_rad) {
-  const LengthAndRate parts[kJoints] = {lever_cylinder(h.boom_geometry, theta_rad(0)),
-                                        lever_cylinder(h.arm_geometry, theta_rad(1)),
-                                        bucket_linkage(h.bucket_linkage, theta_rad(2))};
+PinAngleTrig pin_angle_trig(const HydraulicParameters& h, const JointVector& theta_rad) {
+  const double boom = theta_rad(0) + h.boom_geometry.pin_angle_offset_rad;
+  const double arm = theta_rad(1) + h.arm_geometry.pin_angle_offset_rad;
+  const double bucket = theta_rad(2) + h.bucket_linkage.bucket_pin_angle_rad;
+  return {JointVector(std::cos(boom), std::cos(arm), std::cos(bucket)),
+          JointVector(std::sin(boom), std::sin(arm), std::sin(bucket))};
+}
+
+PinAngleTrig pin_angle_trig(const GeometryTrig& geometry, const ConfigurationTrig& trig) {
+  // The joint angles' own sines and cosines: θ2 = φ2 is a link angle, θ3 = −(φ2 − φ3) and
+  // θ4 = −(φ3 − φ4) are pair differences (cos even, sin odd).
+  const JointVector joint_cos(trig.link.cos(0), trig.pair.cos(0), trig.pair.cos(2));
+  const JointVector joint_sin(trig.link.sin(0), -trig.pair.sin(0), -trig.pair.sin(2));
+  const JointVector& oc = geometry.pin_offset_cos;
+  const JointVector& os = geometry.pin_offset_sin;
+  // cos(a + b) = cos a·cos b − sin a·sin b; sin(a + b) = sin a·cos b + cos a·sin b.
+  return {joint_cos.cwiseProduct(oc) - joint_sin.cwiseProduct(os),
+          joint_sin.cwiseProduct(oc) + joint_cos.cwiseProduct(os)};
+}
+
+CylinderState cylinder_state(const HydraulicParameters& h, const PinAngleTrig& pins) {
+  const LengthAndRate parts[kJoints] = {lever_cylinder(h.boom_geometry, pins.cos(0), pins.sin(0)),
+                                        lever_cylinder(h.arm_geometry, pins.cos(1), pins.sin(1)),
+                                        bucket_linkage(h.bucket_linkage, pins.cos(2), pins.sin(2))};
   CylinderState state;
   state.assembled = true;
   for (int i = 0; i < kJoints; ++i) {
@@ -90,6 +110,10 @@ CylinderState cylinder_state(const HydraulicParameters& h, const JointVector& th
     state.moment_arm_m(i) = parts[i].dlength_dtheta_m;
   }
   return state;
+}
+
+CylinderState cylinder_state(const HydraulicParameters& h, const JointVector& theta_rad) {
+  return cylinder_state(h, pin_angle_trig(h, theta_rad));
 }
 
 JointMatrix moment_arm_matrix_Gamma(const HydraulicParameters& h, const JointVector& theta_rad) {

@@ -6,6 +6,7 @@
 /// Boom and arm cylinders are levers (law of cosines); the bucket cylinder drives a four-bar
 /// linkage (see BucketLinkageGeometry). All functions: O(1), no allocation; a linkage that
 /// cannot assemble is a status, never a NaN.
+#include "firmware/model/configuration_trig.hpp"
 #include "firmware/model/excavator_parameters.hpp"
 
 namespace excavator::model {
@@ -28,6 +29,23 @@ struct CylinderState {
 
 /// Lengths and moment arms at one configuration.
 [[nodiscard]] CylinderState cylinder_state(const HydraulicParameters& h, const JointVector& theta_rad);
+
+/// cos and sin of the three pin angles: θ2 + boom offset, θ3 + arm offset (lever cylinders),
+/// θ4 + bucket pin angle (the bucket linkage's pin K).
+struct PinAngleTrig {
+  JointVector cos = JointVector(1.0, 1.0, 1.0);
+  JointVector sin = JointVector::Zero();
+};
+
+/// The pin angles of θ through the C library (3 sincos calls): what cylinder_state(h, θ) uses.
+[[nodiscard]] PinAngleTrig pin_angle_trig(const HydraulicParameters& h, const JointVector& theta_rad);
+
+/// The same from a configuration's table and the machine's offsets by the angle-sum identities
+/// (no libm call): within a few units in the last place of the direct call.
+[[nodiscard]] PinAngleTrig pin_angle_trig(const GeometryTrig& geometry, const ConfigurationTrig& trig);
+
+/// Lengths and moment arms from the pin angles' sines and cosines.
+[[nodiscard]] CylinderState cylinder_state(const HydraulicParameters& h, const PinAngleTrig& pins);
 
 /// Γ(θ) as a diagonal matrix (each cylinder turns one joint). Zero where not assembled.
 [[nodiscard]] JointMatrix moment_arm_matrix_Gamma(const HydraulicParameters& h, const JointVector& theta_rad);

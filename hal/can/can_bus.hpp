@@ -3,7 +3,8 @@
 ///
 /// Two calls carry the traffic: send() puts one frame out without waiting, receive() hands out
 /// one queued frame without waiting and is called until it reports `empty` on every tick
-/// (non-blocking reads, drained each tick). Which identifiers arrive is fixed when the
+/// (non-blocking reads, drained each tick); a lockstep node waits for its peer with
+/// wait_readable(). Which identifiers arrive is fixed when the
 /// backend is built (IdFilter). Backends: SocketCanBus (hal/can/linux/socket_can_bus.hpp) and
 /// VirtualBusEndpoint (hal/can/virtual_bus.hpp); FaultInjectingBus wraps either for tests.
 ///
@@ -70,8 +71,12 @@ class CanBus {
   [[nodiscard]] virtual ReceiveStatus receive(CanFrame& frame) noexcept = 0;
 
   /// Waits until receive() has something, at most `timeout_ns` of real time (0 only polls,
-  /// a negative value waits without limit). For the lockstep plant, which has nothing to do
-  /// until the next SYNC frame. Not for the firmware's loop, which never blocks on the bus.
+  /// a negative value waits without limit). For the lockstep nodes, which have nothing to do
+  /// until the peer answers (the plant until the next SYNC burst, the controller until the
+  /// plant's sensor sets); never in the real-time loops, which are paced by their timers. A
+  /// backend may fetch the frames in the wait itself, so that the receive() calls after it
+  /// cost nothing more (SocketCanBus does: one system call for the wait and the receive);
+  /// `readable` may then also mean that only error frames came, and receive() reports `empty`.
   [[nodiscard]] virtual WaitStatus wait_readable(std::int64_t timeout_ns) noexcept {
     static_cast<void>(timeout_ns);
     return WaitStatus::unsupported;

@@ -63,9 +63,13 @@ class ControllerIo {
   /// `deadline_ns` (on the loop's clock) has passed; hands over like read_sensors(). Frames
   /// of later subintervals, which a pipelined plant may already have sent, stay queued (or
   /// staged, for the one that showed the wanted set incomplete). `now_ns` is the loop clock
-  /// as the caller last read it (not after this call): the first wait is measured from it,
-  /// so that a call that finds its set already received, or waits once, reads no clock (a
-  /// clock read is a system call on some targets).
+  /// as the caller last read it (not after this call), and deadline_ns − now_ns the budget of
+  /// a wait: the first wait lasts at most that, and so does every wait after one that
+  /// brought frames but not the whole set (a set arriving in pieces): the budget bounds the
+  /// plant's silence, not the sum of the waits. Only a wait that ended with nothing (its
+  /// timeout, a signal) reads the clock, and the call ends once `deadline_ns` has passed. So a
+  /// call that finds its set already received, or waits for it once, reads no clock (a clock
+  /// read is a system call on some targets).
   virtual SensorSetStatus read_next_sensor_set(SensorSnapshot& out, std::int64_t deadline_ns, std::int64_t now_ns,
                                                std::uint64_t subinterval) = 0;
   /// The send calls queue their frames, in call order; flush() puts them on the bus, so that

@@ -118,7 +118,9 @@ hal::io::SensorSetStatus ControllerLink::read_next_sensor_set(hal::io::SensorSna
   const auto wanted = static_cast<std::uint8_t>(subinterval & protocol::kE2eCounterMask);
   SensorSetStatus status = SensorSetStatus::timeout;
   can::CanFrame frame;
-  bool waited = false;
+  // The caller's budget, measured from its own clock reading; see the waits below.
+  const std::int64_t budget_ns = deadline_ns - now_ns;
+  std::int64_t remaining = budget_ns;
   for (;;) {
     if (next_frame(frame)) {
       if (!in_blocks(kControllerListensTo, frame.id)) {
@@ -140,14 +142,19 @@ hal::io::SensorSetStatus ControllerLink::read_next_sensor_set(hal::io::SensorSna
       }
       continue;
     }
-    // The first wait is measured from the caller's clock reading; only a second one reads the
-    // clock again (frames of the set arriving in pieces).
-    const std::int64_t remaining = deadline_ns - (waited ? clock_.now_ns() : now_ns);
-    waited = true;
     if (remaining <= 0) break;
     const can::WaitStatus w = bus_.wait_readable(remaining);
-    if (w == can::WaitStatus::timeout) continue;         // one last look, then the deadline ends it
-    if (w != can::WaitStatus::readable) clock_.yield();  // a backend that cannot wait is polled
+    if (w == can::WaitStatus::readable) {
+      // Frames came (the set may be arriving in pieces): the plant is there, and the next wait
+      // gets the whole budget again, without a clock read. The budget bounds the plant's
+      // silence, not the sum of the waits.
+      remaining = budget_ns;
+      continue;
+    }
+    // A wait that ended without frames (its timeout, a signal) or a backend that cannot wait
+    // (polled): the clock says what is left; one last look, then the deadline ends it.
+    if (w != can::WaitStatus::timeout) clock_.yield();
+    remaining = deadline_ns - clock_.now_ns();
   }
   pending_.bus_off = bus_.health().bus_off;
   // Only the wanted subinterval's set makes this tick's sensors complete.

@@ -276,18 +276,36 @@ TEST_F(ControlLoopTest, LockstepSendsSyncBeforeEachWaitAndEachCommandBeforeTheNe
   }
   EXPECT_EQ(command_ticks().back(), 2190U);
 
-  // Statistics: the wall time of each sample period after the first, from one sample's
-  // clock read to the next: the ten sets of its burst, 0.1 ms each (the fake computes in no
-  // time), so 219 periods of 1 ms. The compute time is read on every 16th sample: 0, 16, …,
-  // 208, 14 of 220. No schedule, hence no overrun and no deadline miss.
+  // Statistics on every 16th of the 220 sample periods (0, 16, …, 208: 14): its wall time,
+  // from the clock read at its boundary to the one at the next boundary, the ten sets of its
+  // burst at 0.1 ms each (the fake computes in no time), so 14 periods of 1 ms; and the
+  // compute time after its control step. No schedule, hence no overrun and no deadline miss.
   EXPECT_EQ(stats_.ticks, kDigTicks);
-  EXPECT_EQ(stats_.wakeup_latency_us.count(), 219U);
+  EXPECT_EQ(stats_.wakeup_latency_us.count(), 14U);
   EXPECT_EQ(stats_.wakeup_latency_us.percentile(0.01), 1000.0);
   EXPECT_EQ(stats_.wakeup_latency_us.max_us(), 1000.0);
   EXPECT_EQ(stats_.compute_us.count(), 14U);
   EXPECT_EQ(stats_.subinterval_overruns, 0U);
   EXPECT_EQ(stats_.sample_deadline_misses, 0U);
   EXPECT_EQ(clock_.peek_ns(), kT0 + static_cast<std::int64_t>(kDigTicks) * 100 * kUs);
+}
+
+TEST_F(ControlLoopTest, LockstepReadsTheClockOnlyForItsStatisticsAndLogsTheMachinesTime) {
+  // No wait times out here, so the loop reads the clock only at its start (twice: the wall
+  // time's origin and the first wait's), for the statistics (3 reads on each of 14 sample
+  // periods: 42) and at its end, not per sample (220). Every wait's budget is still the whole reply timeout. The log's time is the
+  // machine's: the plant subinterval of the reading times 1 ms.
+  io_.set_round_trip_ns(100 * kUs);
+  ASSERT_EQ(run(LoopMode::lockstep, 100'000), kDigTicks);
+  EXPECT_EQ(clock_.reads(), 2U + 42U + 1U);
+  for (const test_support::SetRequest& r : io_.set_requests()) {
+    ASSERT_EQ(r.deadline_ns - r.now_ns, kReplyTimeout_ns) << "set " << r.subinterval;
+  }
+  const auto records = rig_->log().records();
+  ASSERT_EQ(records.size(), 220U);
+  for (const app::ControllerSampleRecord& r : records) {
+    ASSERT_EQ(r.time_ns, r.source_tick * kSubinterval_ns) << "task sample " << r.task_sample;
+  }
 }
 
 TEST_F(ControlLoopTest, LockstepCountsAReplyTimeoutAsMissingSensors) {
@@ -312,10 +330,16 @@ TEST_F(ControlLoopTest, LockstepCountsAReplyTimeoutAsMissingSensors) {
   ASSERT_EQ(syncs.size(), 5U) << "SYNC(0), (1..10), (11..20), (21..30), (31..40), and none in safe hold";
   EXPECT_EQ(syncs.back().first_tick, 31U);
   EXPECT_EQ(syncs.back().last_tick, 40U);
+  // The burst's deadline is counted from the loop's last clock reading (it reads none per
+  // sample), at most 16 samples before it asked: the first wait's budget is the whole reply
+  // timeout, the wait ends 0.2 s after the request, and ticks 32 and 33 find the deadline passed.
   const std::int64_t asked = syncs.back().time_ns;
-  EXPECT_EQ(requests[31].deadline_ns, asked + kReplyTimeout_ns);
-  EXPECT_EQ(requests[32].deadline_ns, asked + kReplyTimeout_ns);
-  EXPECT_EQ(requests[32].time_ns, asked + kReplyTimeout_ns) << "the first wait lasted up to the deadline";
+  EXPECT_LE(requests[31].deadline_ns, asked + kReplyTimeout_ns);
+  EXPECT_EQ(requests[31].deadline_ns - requests[31].now_ns, kReplyTimeout_ns);
+  EXPECT_EQ(requests[32].deadline_ns, requests[31].deadline_ns);
+  EXPECT_EQ(requests[33].deadline_ns, requests[31].deadline_ns);
+  EXPECT_EQ(requests[32].time_ns, asked + kReplyTimeout_ns) << "the first wait lasted the whole reply timeout";
+  EXPECT_EQ(requests[33].time_ns, asked + kReplyTimeout_ns) << "the second found the deadline passed";
   EXPECT_EQ(command_ticks(), (std::vector<std::uint64_t>{0, 10, 20, 30}));
 
   // Safe hold: one subinterval's sleep per tick, status for three heartbeats (300 ticks).

@@ -27,6 +27,13 @@ if(TARGET excavator-trace AND NOT CMAKE_CROSSCOMPILING)
     TIMEOUT 120)
 endif()
 
+# The receive path of SocketCanBus's wait (the batch's blocking recvmmsg, SO_RCVTIMEO set only
+# when it changes) on a datagram socket pair: no CAN interface needed (label unit). Linux only;
+# not when cross-compiling (under qemu-user the signal test would test qemu's emulation).
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux" AND NOT CMAKE_CROSSCOMPILING)
+  excavator_add_gtest(test_hal_can_receive SOURCES test_receive_batch.cpp LIBS excavator_can LABELS unit)
+endif()
+
 # SocketCanBus over a real vcan0 (label hil): one ctest entry runs the whole binary inside
 # tools/vcan-sandbox (a user-mode Linux kernel with CAN where the host has none), so the test
 # binary cannot be discovered test by test on the host. Linux only; not when cross-compiling

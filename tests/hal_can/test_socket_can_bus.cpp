@@ -359,5 +359,60 @@ TEST(SocketCanBus, SendReceiveWaitAndHealthAllocateNothing) {
   EXPECT_EQ(moved, 200U * 7U) << "the loop really moved its frames";
 }
 
+TEST(SocketCanBus, AWaitTakesAWholeBurstInOneReceiveAndSetsItsTimeoutOnce) {
+  // A lockstep answer: a burst of frames, then the next wait. The wait is the receive: the
+  // frames are fetched by wait_readable() and handed out by receive() from the batch, and
+  // SO_RCVTIMEO is set at the first wait only, while the timeout stays the same.
+  const std::string iface = interface_name();
+  OPEN_OR_FAIL(plant, iface, IdFilter::all());
+  OPEN_OR_FAIL(controller, iface, only({0x6AD}));
+  for (int sample = 0; sample < 3; ++sample) {
+    std::vector<CanFrame> burst;
+    for (std::uint8_t k = 0; k < 31; ++k) burst.push_back(frame(0x6AD, {static_cast<std::uint8_t>(sample), k}));
+    ASSERT_EQ(plant.send_many(burst), burst.size());
+    ASSERT_EQ(controller.wait_readable(kReceiveTimeoutNs), WaitStatus::readable) << "sample " << sample;
+    std::vector<CanFrame> got;
+    CanFrame f;
+    // A frame delivered after the wait's receive stays queued for the next fetch; the loop
+    // below takes them all, a wait's worth at a time.
+    while (got.size() < burst.size()) {
+      if (controller.receive(f) == ReceiveStatus::frame) {
+        got.push_back(f);
+      } else if (controller.wait_readable(kReceiveTimeoutNs) != WaitStatus::readable) {
+        break;
+      }
+    }
+    ASSERT_EQ(got.size(), burst.size()) << "sample " << sample;
+    for (std::size_t k = 0; k < got.size(); ++k) EXPECT_TRUE(carry_same_message(got[k], burst[k])) << k;
+    EXPECT_EQ(controller.receive(f), ReceiveStatus::empty);
+  }
+  EXPECT_EQ(controller.receive_timeout_changes(), 1U) << "one setsockopt for every wait with the same timeout";
+  EXPECT_EQ(controller.health().frames_received, 93U);
+}
+
+TEST(SocketCanBus, AWaitWithNothingSentTimesOutAndAChangedTimeoutIsSetAgain) {
+  OPEN_OR_FAIL(receiver, interface_name(), only({0x6AE}));
+  EXPECT_EQ(receiver.wait_readable(20'000'000), WaitStatus::timeout);
+  EXPECT_EQ(receiver.wait_readable(20'000'000), WaitStatus::timeout);
+  EXPECT_EQ(receiver.receive_timeout_changes(), 1U);
+  EXPECT_EQ(receiver.wait_readable(30'000'000), WaitStatus::timeout);
+  EXPECT_EQ(receiver.receive_timeout_changes(), 2U);
+  CanFrame none;
+  EXPECT_EQ(receiver.receive(none), ReceiveStatus::empty);
+  EXPECT_EQ(receiver.health(), BusHealth{}) << "a timeout is no error";
+}
+
+TEST(SocketCanBus, AnErrorFrameEndsAWaitAndIsAccountedNotHandedOut) {
+  if (!bus_is_private()) GTEST_SKIP() << "fakes controller errors: needs the sandbox's private bus (VCAN_SANDBOX=uml)";
+  const std::string iface = interface_name();
+  OPEN_OR_FAIL(node, iface, only({0x6AE}));
+  ASSERT_EQ(run("cansend " + iface + " 20000004#0004000000000000"), 0);  // controller problem: RX warning
+  ASSERT_EQ(node.wait_readable(kReceiveTimeoutNs), WaitStatus::readable) << "the error frame was fetched";
+  CanFrame none;
+  EXPECT_EQ(node.receive(none), ReceiveStatus::empty) << "accounted, not handed out";
+  EXPECT_EQ(node.health().error_frames.controller_problem, 1U);
+  EXPECT_EQ(node.health().frames_received, 0U);
+}
+
 }  // namespace
 }  // namespace hal::can

@@ -1,20 +1,25 @@
 // The shared sines and cosines of one configuration (configuration_trig.hpp) and every model
 // function that takes them, against the formulation the model used before the table existed:
 // each function below calls std::sin / std::cos on its own arguments, exactly as kinematics.cpp
-// and dynamics.cpp did, and the results must agree BIT FOR BIT (not within a tolerance) over
-// a grid of the joint box and beyond it: the table is an optimisation, never a change of
-// arithmetic, so excavator-sim's traces stay byte-identical.
+// and dynamics.cpp did. The link angles, the kinematics and G use the same calls and must agree
+// BIT FOR BIT; the pair differences, the pin angles and the cutting direction come from the
+// angle-sum identities, so they and what is built from them (D, C, Γ, θ̈) must agree within a
+// few units in the last place (4·ε on a unit sine or cosine, 1e-14 relative on a matrix),
+// over a grid of the joint box and random poses beyond it.
 #include <Eigen/Cholesky>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <gtest/gtest.h>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "firmware/model/configuration_trig.hpp"
 #include "firmware/model/dynamics.hpp"
+#include "firmware/model/force_sensor_frame.hpp"
+#include "firmware/model/hydraulic_cylinders.hpp"
 #include "firmware/model/kinematics.hpp"
 #include "tests/model/reference_excavator.hpp"
 
@@ -40,6 +45,38 @@ template <typename A, typename B>
     }
   }
   return ::testing::AssertionSuccess();
+}
+
+// |expected − actual| ≤ tolerance, entry by entry, with the first entry beyond it in the message.
+template <typename A, typename B>
+::testing::AssertionResult within(const A& expected, const B& actual, double tolerance) {
+  for (Eigen::Index r = 0; r < expected.rows(); ++r) {
+    for (Eigen::Index c = 0; c < expected.cols(); ++c) {
+      if (!(std::abs(expected(r, c) - actual(r, c)) <= tolerance)) {
+        char text[200];
+        std::snprintf(text, sizeof text, "entry (%ld, %ld): expected %.17g, got %.17g (tolerance %.3g)",
+                      static_cast<long>(r), static_cast<long>(c), expected(r, c), actual(r, c), tolerance);
+        return ::testing::AssertionFailure() << text;
+      }
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
+// A few units in the last place of the largest entry, times `scale`.
+template <typename A, typename B>
+::testing::AssertionResult within_relative(const A& expected, const B& actual, double scale) {
+  return within(expected, actual, 1e-14 * scale * expected.cwiseAbs().maxCoeff());
+}
+
+constexpr double kUnitTolerance = 4.0 * std::numeric_limits<double>::epsilon();
+
+// The direct call's own argument φi − φj (or θ + offset) is rounded to a unit in the last
+// place of the angle, so both it and the identity are that far from the exact value: the
+// tolerances grow with the largest angle (1 inside the joint box, up to ~22 beyond it).
+double angle_scale(const JointVector& theta) {
+  const JointVector phi(theta(0), theta(0) + theta(1), theta(0) + theta(1) + theta(2));
+  return 1.0 + std::max(phi.cwiseAbs().maxCoeff(), theta.cwiseAbs().maxCoeff());
 }
 
 ::testing::AssertionResult same_bits(double expected, double actual) {
@@ -80,6 +117,8 @@ TipJacobian direct_tip_jacobian(const ExcavatorParameters& p, const JointVector&
   return j;
 }
 
+// Sᵀ·A·S in the model's order of sums (dynamics.cpp), so that a test can tell a sine computed
+// directly from one computed by an identity, bit for bit.
 JointMatrix congruence_with_s(const JointMatrix& a) {
   JointMatrix out;
   for (int i = 0; i < kJoints; ++i) {
@@ -201,36 +240,111 @@ TEST(ConfigurationTrig, LinkAnglesAreTheKinematicSumsAndTheirDirectSinesAndCosin
   }
 }
 
-TEST(ConfigurationTrig, PairTableGivesAllNineDifferencesAsTheDirectCallDoes) {
+TEST(ConfigurationTrig, NearbyTableIsTheReferenceTurnedWithinAFewUlpOfTheDirectCall) {
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> step(-kNearAngle_rad / 2.0, kNearAngle_rad / 2.0);
+  for (const State& s : states()) {
+    const LinkAngleTrig reference = link_angle_trig(s.theta_rad);
+    // A step of each joint; |δ| on the link angles up to 1.5·kNearAngle_rad, so both branches run.
+    const JointVector theta = s.theta_rad + JointVector(step(rng), step(rng), step(rng));
+    const LinkAngleTrig direct = link_angle_trig(theta);
+    const LinkAngleTrig near = link_angle_trig_near(reference, theta);
+    ASSERT_TRUE(same_bits(direct.angle_rad, near.angle_rad)) << at(theta);
+    const double tolerance = kUnitTolerance * angle_scale(theta);
+    ASSERT_TRUE(within(direct.cos, near.cos, tolerance)) << at(theta);
+    ASSERT_TRUE(within(direct.sin, near.sin, tolerance)) << at(theta);
+    if ((direct.angle_rad - reference.angle_rad).cwiseAbs().maxCoeff() > kNearAngle_rad) {
+      ASSERT_TRUE(same_bits(direct.cos, near.cos)) << at(theta) << ": beyond kNearAngle_rad it is the direct call";
+      ASSERT_TRUE(same_bits(direct.sin, near.sin)) << at(theta);
+    }
+  }
+}
+
+TEST(ConfigurationTrig, NearbyTableOfTheSamePoseIsTheReferenceAndNaNStaysNaN) {
+  const JointVector theta(0.3, -1.1, -1.0);
+  const LinkAngleTrig reference = link_angle_trig(theta);
+  const LinkAngleTrig same = link_angle_trig_near(reference, theta);
+  EXPECT_TRUE(same_bits(reference.cos, same.cos));  // δ = 0 turns by exactly nothing
+  EXPECT_TRUE(same_bits(reference.sin, same.sin));
+  const LinkAngleTrig nan = link_angle_trig_near(reference, JointVector(0.3, std::nan(""), -1.0));
+  EXPECT_TRUE(std::isnan(nan.cos(1)) && std::isnan(nan.sin(2)));
+  EXPECT_FALSE(std::isnan(nan.cos(0)));
+}
+
+TEST(ConfigurationTrig, PairTableGivesAllNineDifferencesWithinAFewUlpOfTheDirectCall) {
   // The table holds (0,1), (0,2), (1,2); the model takes (1,0), (2,0), (2,1) by symmetry and
-  // the diagonal as cos 0 = 1, sin 0 = 0. Each must be what the C library returns for φi − φj.
+  // the diagonal as cos 0 = 1, sin 0 = 0.
   const int index[3][3] = {{-1, 0, 1}, {0, -1, 2}, {1, 2, -1}};
   for (const State& s : states()) {
     const LinkAngleTrig link = link_angle_trig(s.theta_rad);
-    const LinkPairTrig pair = link_pair_trig(link, PairSines::computed);
-    ASSERT_TRUE(pair.has_sines);
-    const JointVector& phi = link.angle_rad;
-    for (int i = 0; i < kJoints; ++i) {
-      for (int j = 0; j < kJoints; ++j) {
-        const double d = phi(i) - phi(j);
-        const double cos_from_table = i == j ? 1.0 : pair.cos(index[i][j]);
-        const double sin_from_table = i == j ? 0.0 : (i < j ? pair.sin(index[i][j]) : -pair.sin(index[i][j]));
-        ASSERT_TRUE(same_bits(std::cos(d), cos_from_table)) << at(s.theta_rad) << ", cos(φ" << i << " − φ" << j << ")";
-        ASSERT_TRUE(same_bits(std::sin(d), sin_from_table)) << at(s.theta_rad) << ", sin(φ" << i << " − φ" << j << ")";
+    for (const PairSines sines : {PairSines::computed, PairSines::omitted}) {
+      const LinkPairTrig pair = link_pair_trig(link, sines);
+      ASSERT_TRUE(pair.has_sines) << "the identities give the sines whatever was asked";
+      const JointVector& phi = link.angle_rad;
+      for (int i = 0; i < kJoints; ++i) {
+        for (int j = 0; j < kJoints; ++j) {
+          const double d = phi(i) - phi(j);
+          const double cos_from_table = i == j ? 1.0 : pair.cos(index[i][j]);
+          const double sin_from_table = i == j ? 0.0 : (i < j ? pair.sin(index[i][j]) : -pair.sin(index[i][j]));
+          const double tolerance = kUnitTolerance * angle_scale(s.theta_rad);
+          ASSERT_NEAR(std::cos(d), cos_from_table, tolerance)
+              << at(s.theta_rad) << ", cos(φ" << i << " − φ" << j << ")";
+          ASSERT_NEAR(std::sin(d), sin_from_table, tolerance)
+              << at(s.theta_rad) << ", sin(φ" << i << " − φ" << j << ")";
+        }
       }
     }
   }
 }
 
-TEST(ConfigurationTrig, CosinesOnlyTableHasTheSameCosinesAndNoSines) {
-  for (const State& s : states()) {
-    const LinkAngleTrig link = link_angle_trig(s.theta_rad);
-    const LinkPairTrig full = link_pair_trig(link, PairSines::computed);
-    const LinkPairTrig cosines = link_pair_trig(link, PairSines::omitted);
-    ASSERT_FALSE(cosines.has_sines);
-    ASSERT_TRUE(same_bits(full.cos, cosines.cos)) << at(s.theta_rad);
-    ASSERT_TRUE(same_bits(JointVector::Zero().eval(), cosines.sin)) << at(s.theta_rad);
+TEST(ConfigurationTrig, PinAnglesAndCuttingDirectionFromTheTableAreWithinAFewUlpOfTheDirectCall) {
+  const ExcavatorParameters& p = reference_excavator();
+  const GeometryTrig geometry = geometry_trig(p);
+  const HydraulicParameters& h = p.hydraulics;
+  const double offsets[3] = {h.boom_geometry.pin_angle_offset_rad, h.arm_geometry.pin_angle_offset_rad,
+                             h.bucket_linkage.bucket_pin_angle_rad};
+  for (int i = 0; i < kJoints; ++i) {
+    ASSERT_TRUE(same_bits(std::cos(offsets[i]), geometry.pin_offset_cos(i))) << "offset " << i;
+    ASSERT_TRUE(same_bits(std::sin(offsets[i]), geometry.pin_offset_sin(i))) << "offset " << i;
   }
+  ASSERT_TRUE(same_bits(std::cos(p.bucket_attack_offset_rad), geometry.attack_offset_cos));
+  ASSERT_TRUE(same_bits(std::sin(p.bucket_attack_offset_rad), geometry.attack_offset_sin));
+  for (const State& s : states()) {
+    const ConfigurationTrig trig = configuration_trig(s.theta_rad, PairSines::omitted);
+    const PinAngleTrig direct = pin_angle_trig(h, s.theta_rad);
+    const PinAngleTrig shared = pin_angle_trig(geometry, trig);
+    // θ3 and θ4 come from pair differences (their own few ulp), then one more identity.
+    const double tolerance = 2.0 * kUnitTolerance * angle_scale(s.theta_rad);
+    ASSERT_TRUE(within(direct.cos, shared.cos, tolerance)) << at(s.theta_rad);
+    ASSERT_TRUE(within(direct.sin, shared.sin, tolerance)) << at(s.theta_rad);
+    ASSERT_TRUE(within(bucket_cutting_direction(bucket_angle_rad(s.theta_rad), p.bucket_attack_offset_rad),
+                       bucket_cutting_direction(trig.link, geometry), tolerance))
+        << at(s.theta_rad);
+  }
+}
+
+TEST(ConfigurationTrig, CylinderStateFromThePinTableMatchesTheDirectOneOverTheJointBox) {
+  // Inside the joint box only: beyond it the bucket linkage passes its toggle positions, where
+  // any rounding of the pin angle is amplified without bound (and no machine goes).
+  const ExcavatorParameters& p = reference_excavator();
+  const GeometryTrig geometry = geometry_trig(p);
+  const JointLimits& lim = p.joint_limits;
+  int assembled = 0;
+  for (const State& s : states()) {
+    if (!(s.theta_rad.array() >= lim.lower_rad.array()).all() ||
+        !(s.theta_rad.array() <= lim.upper_rad.array()).all()) {
+      continue;
+    }
+    const CylinderState direct = cylinder_state(p.hydraulics, s.theta_rad);
+    const CylinderState shared =
+        cylinder_state(p.hydraulics, pin_angle_trig(geometry, configuration_trig(s.theta_rad, PairSines::omitted)));
+    ASSERT_EQ(direct.assembled, shared.assembled) << at(s.theta_rad);
+    if (!direct.assembled) continue;
+    ++assembled;
+    ASSERT_TRUE(within(direct.length_m, shared.length_m, 1e-13)) << at(s.theta_rad);
+    ASSERT_TRUE(within(direct.moment_arm_m, shared.moment_arm_m, 1e-11)) << at(s.theta_rad);
+  }
+  EXPECT_GT(assembled, 2000) << "too few poses assembled to compare";
 }
 
 TEST(ConfigurationTrig, KinematicsFromTheTableEqualTheDirectFormulaBitForBit) {
@@ -247,7 +361,7 @@ TEST(ConfigurationTrig, KinematicsFromTheTableEqualTheDirectFormulaBitForBit) {
   }
 }
 
-TEST(ConfigurationTrig, RigidBodyTermsFromTheTableEqualTheDirectFormulaBitForBit) {
+TEST(ConfigurationTrig, RigidBodyTermsFromTheTableMatchTheDirectFormula) {
   const ExcavatorParameters& p = reference_excavator();
   for (const CoriolisModel coriolis : {CoriolisModel::full, CoriolisModel::neglected}) {
     for (const State& s : states()) {
@@ -257,39 +371,68 @@ TEST(ConfigurationTrig, RigidBodyTermsFromTheTableEqualTheDirectFormulaBitForBit
       for (const RigidBodyTerms& got :
            {rigid_body_terms(chain_coefficients(p, s.payload_kg), trig, s.theta_dot_rad_s, coriolis),
             rigid_body_terms(p, s.theta_rad, s.theta_dot_rad_s, s.payload_kg, coriolis)}) {
-        ASSERT_TRUE(same_bits(expected.inertia_D, got.inertia_D)) << at(s.theta_rad) << ", D";
-        ASSERT_TRUE(same_bits(expected.coriolis_C, got.coriolis_C)) << at(s.theta_rad) << ", C";
+        const double scale = angle_scale(s.theta_rad);
+        ASSERT_TRUE(within_relative(expected.inertia_D, got.inertia_D, scale)) << at(s.theta_rad) << ", D";
+        if (coriolis == CoriolisModel::full) {
+          ASSERT_TRUE(within_relative(expected.coriolis_C, got.coriolis_C, scale)) << at(s.theta_rad) << ", C";
+        } else {
+          ASSERT_TRUE(got.coriolis_C.isZero()) << at(s.theta_rad);
+        }
         ASSERT_TRUE(same_bits(expected.gravity_G_Nm, got.gravity_G_Nm)) << at(s.theta_rad) << ", G";
       }
-      ASSERT_TRUE(same_bits(expected.inertia_D, inertia_matrix_D(chain_coefficients(p, s.payload_kg), trig)))
+      ASSERT_TRUE(same_bits(rigid_body_terms(chain_coefficients(p, s.payload_kg), trig, s.theta_dot_rad_s).inertia_D,
+                            inertia_matrix_D(chain_coefficients(p, s.payload_kg), trig)))
           << at(s.theta_rad);
     }
   }
 }
 
-TEST(ConfigurationTrig, FullModelFromACosinesOnlyTableComputesTheMissingSines) {
+TEST(ConfigurationTrig, ProductsThroughTheChainStructureEqualTheMatrixProducts) {
+  const ExcavatorParameters& p = reference_excavator();
+  for (const State& s : states()) {
+    const ChainCoefficients chain = chain_coefficients(p, s.payload_kg);
+    const ConfigurationTrig trig = configuration_trig(s.theta_rad, PairSines::computed);
+    const RigidBodyTerms t = rigid_body_terms(chain, trig, s.theta_dot_rad_s);
+    const JointVector v = s.torque_Nm / 1e5;  // some vector of order one
+    // A few ulp of the terms' magnitudes: |D|·|v| and |C|·|θ̇| bound every partial sum.
+    const double scale = 1e-14 * angle_scale(s.theta_rad);
+    ASSERT_TRUE(within((t.inertia_D * v).eval(), inertia_times(chain, trig, v),
+                       scale * t.inertia_D.cwiseAbs().maxCoeff() * v.cwiseAbs().maxCoeff() * 9.0))
+        << at(s.theta_rad);
+    ASSERT_TRUE(within((t.coriolis_C * s.theta_dot_rad_s).eval(), coriolis_torque_Nm(chain, trig, s.theta_dot_rad_s),
+                       scale * t.coriolis_C.cwiseAbs().maxCoeff() * s.theta_dot_rad_s.cwiseAbs().maxCoeff() * 9.0))
+        << at(s.theta_rad);
+    ASSERT_TRUE(same_bits(t.gravity_G_Nm, gravity_torque_Nm(chain, trig))) << at(s.theta_rad);
+  }
+}
+
+TEST(ConfigurationTrig, FullModelFromATableWithoutSinesComputesThemDirectly) {
   const ExcavatorParameters& p = reference_excavator();
   for (const State& s : states()) {
     const RigidBodyTerms expected =
         direct_rigid_body_terms(p, s.theta_rad, s.theta_dot_rad_s, s.payload_kg, CoriolisModel::full);
-    const ConfigurationTrig cosines_only = configuration_trig(s.theta_rad, PairSines::omitted);
+    ConfigurationTrig no_sines = configuration_trig(s.theta_rad, PairSines::omitted);
+    no_sines.pair.sin.setZero();
+    no_sines.pair.has_sines = false;
     const RigidBodyTerms got =
-        rigid_body_terms(chain_coefficients(p, s.payload_kg), cosines_only, s.theta_dot_rad_s, CoriolisModel::full);
+        rigid_body_terms(chain_coefficients(p, s.payload_kg), no_sines, s.theta_dot_rad_s, CoriolisModel::full);
     ASSERT_TRUE(same_bits(expected.coriolis_C, got.coriolis_C)) << at(s.theta_rad);
-    ASSERT_FALSE(got.coriolis_C.isZero()) << at(s.theta_rad) << ": C was dropped instead of completed";
   }
 }
 
-TEST(ConfigurationTrig, ForwardDynamicsFromTheTableEqualsEigensLltOfTheDirectFormulaBitForBit) {
+TEST(ConfigurationTrig, ForwardDynamicsFromTheTableMatchesEigensLltOfTheDirectFormula) {
   const ExcavatorParameters& p = reference_excavator();
   for (const State& s : states()) {
     const JointVector expected = direct_forward_dynamics(p, s.theta_rad, s.theta_dot_rad_s, s.torque_Nm, s.payload_kg);
     const ConfigurationTrig trig = configuration_trig(s.theta_rad, PairSines::computed);
-    ASSERT_TRUE(same_bits(expected, forward_dynamics_rad_s2(p, chain_coefficients(p, s.payload_kg), trig,
-                                                            s.theta_dot_rad_s, s.torque_Nm)))
+    // D's few-ulp differences, times its condition number.
+    const double tolerance = 1e-11 * angle_scale(s.theta_rad) * expected.cwiseAbs().maxCoeff();
+    ASSERT_TRUE(within(
+        expected, forward_dynamics_rad_s2(p, chain_coefficients(p, s.payload_kg), trig, s.theta_dot_rad_s, s.torque_Nm),
+        tolerance))
         << at(s.theta_rad);
-    ASSERT_TRUE(
-        same_bits(expected, forward_dynamics_rad_s2(p, s.theta_rad, s.theta_dot_rad_s, s.torque_Nm, s.payload_kg)))
+    ASSERT_TRUE(within(expected, forward_dynamics_rad_s2(p, s.theta_rad, s.theta_dot_rad_s, s.torque_Nm, s.payload_kg),
+                       tolerance))
         << at(s.theta_rad);
   }
 }

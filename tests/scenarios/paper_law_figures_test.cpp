@@ -1,6 +1,8 @@
 // The paper's law must not change: its default digs give the very ‖e_i‖₂/N recorded here, to
-// the last bit, for both soils and both controller models. The figures were recorded with the
-// paper's law before the robust law was added (excavator-sim --scenario S [--reduced-model]).
+// the last bit, for both soils and both controller models. The figures are those of
+// excavator-sim --scenario S [--reduced-model] since the model's sines and cosines come from the
+// angle-sum identities and D⁻¹ from its closed form (docs/PERFORMANCE.md): a change of the
+// arithmetic moves them by up to 1.4 %, so any further change must update them knowingly.
 //
 // Bit-for-bit holds where glibc's libm takes its fused-multiply-add variants (x86-64 CPUs with
 // FMA, aarch64: tests/cross/cross_determinism.py explains the two families). Elsewhere one-ulp
@@ -54,13 +56,13 @@ TEST_P(PaperLawFigures, DefaultDigGivesTheRecordedErrorNormsExactly) {
 INSTANTIATE_TEST_SUITE_P(
     BothSoilsBothModels, PaperLawFigures,
     ::testing::Values(RecordedFigures{{config::Scenario::homogeneous, model::CoriolisModel::full},
-                                      {8.394500272758925e-06, 1.3110551397120224e-05, 3.104847199777081e-05}},
+                                      {8.350141748157133e-06, 1.3062612807980546e-05, 3.1069483869240645e-05}},
                       RecordedFigures{{config::Scenario::bilayered, model::CoriolisModel::full},
-                                      {7.579358866785409e-06, 1.402015194539769e-05, 3.383918399238652e-05}},
+                                      {7.537450543046785e-06, 1.4015986881085902e-05, 3.3828211773958296e-05}},
                       RecordedFigures{{config::Scenario::homogeneous, model::CoriolisModel::neglected},
-                                      {7.9078555377119e-06, 1.3915449765125044e-05, 3.425058861982146e-05}},
+                                      {7.89871278820222e-06, 1.3916288196020193e-05, 3.432231164518323e-05}},
                       RecordedFigures{{config::Scenario::bilayered, model::CoriolisModel::neglected},
-                                      {7.391124751219299e-06, 1.3599760293811921e-05, 3.878589601681141e-05}}),
+                                      {7.3033938454334215e-06, 1.3793880886814941e-05, 3.892824680817847e-05}}),
     [](const ::testing::TestParamInfo<RecordedFigures>& param_info) { return case_name(param_info.param.dig_case); });
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "tests/support/scripted_controller_io.hpp"
 
+#include <algorithm>
+
 namespace excavator::test_support {
 
 using hal::io::FaultCode;
@@ -78,8 +80,9 @@ void ScriptedControllerIo::read_sensors(SensorSnapshot& out) {
 }
 
 SensorSetStatus ScriptedControllerIo::read_next_sensor_set(SensorSnapshot& out, std::int64_t deadline_ns,
-                                                           std::int64_t /*now_ns*/, std::uint64_t subinterval) {
+                                                           std::int64_t now_ns, std::uint64_t subinterval) {
   const std::int64_t start_ns = clock_.peek_ns();
+  const std::int64_t budget_ns = std::max<std::int64_t>(deadline_ns - now_ns, 0);
   trace_.add(PortCall::read_sensor_set, start_ns, subinterval);
   SetAnswer answer{SensorSetStatus::complete, default_traffic_};
   if (const auto by_call = by_call_.find(set_calls_); by_call != by_call_.end()) {
@@ -91,8 +94,8 @@ SensorSetStatus ScriptedControllerIo::read_next_sensor_set(SensorSnapshot& out, 
     if (!synced(subinterval)) {
       ++unrequested_set_waits_;  // a plant answers only what it was asked for
       answer = SetAnswer::times_out();
-    } else if (start_ns + round_trip_ns_ > deadline_ns) {
-      answer = SetAnswer::times_out();  // the answer comes after the deadline
+    } else if (round_trip_ns_ > budget_ns) {
+      answer = SetAnswer::times_out();  // the answer comes after the wait's budget
     }
   }
   SensorTraffic traffic = answer.traffic;
@@ -101,10 +104,10 @@ SensorSetStatus ScriptedControllerIo::read_next_sensor_set(SensorSnapshot& out, 
     traffic.complete_set = true;
   } else {
     traffic.complete_set = false;
-    if (answer.outcome == SensorSetStatus::timeout) clock_.advance_to_ns(deadline_ns);
+    if (answer.outcome == SensorSetStatus::timeout) clock_.advance_ns(budget_ns);
   }
   apply(traffic, static_cast<std::int64_t>(subinterval), out);
-  set_requests_.push_back({subinterval, deadline_ns, start_ns, answer.outcome});
+  set_requests_.push_back({subinterval, deadline_ns, now_ns, start_ns, answer.outcome});
   ++set_calls_;
   ++reads_;
   return answer.outcome;

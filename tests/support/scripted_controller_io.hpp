@@ -6,8 +6,11 @@
 /// complete sensor set and a PlantStatus `running`). Lockstep: read_next_sensor_set() answers
 /// the wanted subinterval as scripted (default: it arrives, after round_trip_ns), but only
 /// once a SYNC for it has been sent (as a plant would): a set that was never asked for times
-/// out, and is counted in unrequested_set_waits(). A timeout moves the fake clock to the
-/// deadline, as a real wait would.
+/// out, and is counted in unrequested_set_waits(). The wait's budget is deadline − now (the
+/// caller's clock reading, which may be older than the call): the answer comes in time when
+/// its round trip fits the budget, and a timeout moves the fake clock by the budget from the
+/// call's start (not at all for a budget already spent), as hal/link/controller_link's wait
+/// does (hal/io/controller_io.hpp).
 ///
 /// The snapshot is kept the way hal/link/controller_link keeps it: the last complete set's
 /// values, the last plant state and the rejection and loss counters persist from read to
@@ -83,6 +86,7 @@ struct StatusRecord {
 struct SetRequest {
   std::uint64_t subinterval = 0;
   std::int64_t deadline_ns = 0;
+  std::int64_t now_ns = 0;   ///< the caller's clock reading it measured the budget from
   std::int64_t time_ns = 0;  ///< when the wait began
   hal::io::SensorSetStatus answer = hal::io::SensorSetStatus::timeout;
 };

@@ -63,10 +63,10 @@ class RobustnessStudy(unittest.TestCase):
         self.assertEqual(bits, list(range(12, 21)))
 
     def test_the_nominal_rows_are_the_default_digs(self):
-        # The paper's law at no lag is excavator-sim's default dig: ||e_4||2/N 3.1048e-5 rad
+        # The paper's law at no lag is excavator-sim's default dig: ||e_4||2/N 3.1069e-5 rad
         # (homogeneous, docs/CONTROL.md).
         r = self.row("paper", "homogeneous", "lag_ms", "0")
-        self.assertAlmostEqual(float(r["e4"]), 3.104847199777081e-05, delta=1e-12)
+        self.assertAlmostEqual(float(r["e4"]), 3.1069483869240645e-05, delta=1e-12)
         self.assertEqual(r["meets_table"], "yes")
 
     def test_the_papers_law_fails_a_ten_millisecond_lag_and_two_to_the_minus_sixteen_rev(self):

@@ -11,6 +11,7 @@
 #include <poll.h>
 #include <sys/ioctl.h>
 #include <sys/socket.h>
+#include <sys/time.h>
 #include <unistd.h>
 #include <utility>
 
@@ -118,7 +119,7 @@ Result<RawSocket, SocketCanOpenError> open_raw_can_socket(std::string_view inter
                             std::to_string(kMaxInterfaceNameLength) + " characters");
   }
   const std::string name(interface_name);
-  const int fd = ::socket(PF_CAN, SOCK_RAW | SOCK_NONBLOCK | SOCK_CLOEXEC, CAN_RAW);
+  const int fd = ::socket(PF_CAN, SOCK_RAW | (setup.blocking ? 0 : SOCK_NONBLOCK) | SOCK_CLOEXEC, CAN_RAW);
   if (fd < 0) return socket_failure(name, errno);
   RawSocket socket;
   socket.fd = UniqueFd(fd);  // closed on every early return
@@ -209,9 +210,10 @@ void UniqueFd::reset() noexcept {
   fd_ = -1;
 }
 
-int receive_messages(int fd, std::span<unsigned char* const> frames, std::size_t frame_bytes,
-                     std::span<unsigned char* const> controls, std::span<std::size_t> lengths,
-                     std::span<std::size_t> control_lengths, int& os_error) noexcept {
+FetchStatus receive_messages(int fd, std::span<unsigned char* const> frames, std::size_t frame_bytes,
+                             std::span<unsigned char* const> controls, std::span<std::size_t> lengths,
+                             std::span<std::size_t> control_lengths, bool wait_for_first, std::size_t& count,
+                             int& os_error) noexcept {
   // The largest batch the two users fetch; the headers live on the stack.
   constexpr std::size_t kMaxBatch = 64;
   std::array<mmsghdr, kMaxBatch> headers{};
@@ -224,20 +226,47 @@ int receive_messages(int fd, std::span<unsigned char* const> frames, std::size_t
     headers[i].msg_hdr.msg_control = controls[i];
     headers[i].msg_hdr.msg_controllen = kAncillaryBytes;
   }
+  // Waiting: block for the first message (up to SO_RCVTIMEO), then take what is queued.
+  const int flags = wait_for_first ? MSG_WAITFORONE : MSG_DONTWAIT;
+  count = 0;
   for (;;) {
-    const int received = ::recvmmsg(fd, headers.data(), static_cast<unsigned>(n), MSG_DONTWAIT, nullptr);
-    if (received >= 0) {
-      for (std::size_t i = 0; i < static_cast<std::size_t>(received); ++i) {
+    const int received = ::recvmmsg(fd, headers.data(), static_cast<unsigned>(n), flags, nullptr);
+    if (received > 0) {
+      count = static_cast<std::size_t>(received);
+      for (std::size_t i = 0; i < count; ++i) {
         lengths[i] = headers[i].msg_len;
         control_lengths[i] = headers[i].msg_hdr.msg_controllen;
       }
-      return received;
+      return FetchStatus::fetched;
     }
-    if (errno == EINTR) continue;
-    if (errno == EAGAIN || errno == EWOULDBLOCK) return 0;
+    if (received == 0) return FetchStatus::empty;  // not for datagram sockets; for safety
+    if (errno == EINTR) {
+      if (wait_for_first) return FetchStatus::interrupted;  // a signal ends a wait, like ppoll's
+      continue;
+    }
+    if (errno == EAGAIN || errno == EWOULDBLOCK) return FetchStatus::empty;
     os_error = errno;
-    return -1;
+    return FetchStatus::failed;
   }
+}
+
+bool ReceiveTimeout::set(int fd, std::int64_t timeout_ns, int& os_error) noexcept {
+  constexpr std::int64_t kNanosecondsPerMicrosecond = 1'000;
+  constexpr std::int64_t kMaxMicroseconds = 86'400LL * 1'000'000;  // a day: "no limit" is the caller's other path
+  const std::int64_t wanted_us =
+      std::clamp((std::max<std::int64_t>(timeout_ns, 1) + kNanosecondsPerMicrosecond - 1) / kNanosecondsPerMicrosecond,
+                 std::int64_t{1}, kMaxMicroseconds);
+  if (wanted_us == current_us_) return true;
+  timeval value{};
+  value.tv_sec = static_cast<time_t>(wanted_us / 1'000'000);
+  value.tv_usec = static_cast<suseconds_t>(wanted_us % 1'000'000);
+  if (::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &value, sizeof value) < 0) {
+    os_error = errno;
+    return false;
+  }
+  current_us_ = wanted_us;
+  ++changes_;
+  return true;
 }
 
 std::int64_t realtime_now_ns() noexcept {

@@ -52,6 +52,10 @@ struct RawSocketSetup {
   /// SO_RCVBUF in bytes (SO_RCVBUFFORCE first, which CAP_NET_ADMIN may exceed
   /// net.core.rmem_max with); 0 keeps the default.
   int receive_buffer_bytes = 0;
+  /// Without O_NONBLOCK, so that a receive can block (ReceiveBatch::fetch_waiting). The owner
+  /// then passes MSG_DONTWAIT to every call that must not wait (send, sendmmsg and the
+  /// non-blocking fetch here all do).
+  bool blocking = false;
 };
 
 /// A socket descriptor that is closed with its owner and moves with it.
@@ -82,7 +86,7 @@ struct RawSocket {
   bool fd_frames_enabled = false;
 };
 
-/// A non-blocking, close-on-exec PF_CAN/CAN_RAW socket bound to `interface_name`, with
+/// A close-on-exec PF_CAN/CAN_RAW socket (non-blocking unless `setup.blocking`) bound to `interface_name`, with
 /// `setup`, every error class (CAN_RAW_ERR_FILTER), SO_TIMESTAMPNS and SO_RXQ_OVFL, and
 /// without our own frames (CAN_RAW_RECV_OWN_MSGS off). The result owns the descriptor. On
 /// failure nothing stays open and the message names the interface and the remedy.
@@ -108,6 +112,34 @@ struct ReceiveMetadata {
 
 /// CLOCK_REALTIME now, ns: the kernel's receive clock, for a frame that came without a stamp.
 [[nodiscard]] std::int64_t realtime_now_ns() noexcept;
+
+/// How one receive call ended.
+enum class FetchStatus : std::uint8_t {
+  fetched,      ///< one message or more
+  empty,        ///< nothing queued (non-blocking), or nothing arrived before SO_RCVTIMEO (waiting)
+  interrupted,  ///< a signal ended a waiting receive before anything arrived (EINTR)
+  failed,       ///< the call failed; its errno is in `os_error` (a pending socket error, e.g. ENETDOWN)
+};
+
+/// The SO_RCVTIMEO of one socket, set only when it changes: a lockstep node waits with the
+/// same timeout sample after sample, so the option costs one system call at its first wait
+/// and after a change, not one per wait. No allocation.
+class ReceiveTimeout {
+ public:
+  /// Makes the receive timeout of `fd` `timeout_ns` (> 0) rounded up to whole microseconds
+  /// (the kernel rounds it up again, to its scheduler tick: 10 ms at CONFIG_HZ=100), capped at
+  /// a day. No system call when it is already that. False when setsockopt failed (errno in
+  /// `os_error`).
+  bool set(int fd, std::int64_t timeout_ns, int& os_error) noexcept;
+  /// The timeout in force, microseconds; 0 before the first set() (the kernel's: none).
+  [[nodiscard]] std::int64_t current_us() const noexcept { return current_us_; }
+  /// How many set() calls changed the option, each one setsockopt(2).
+  [[nodiscard]] std::uint64_t changes() const noexcept { return changes_; }
+
+ private:
+  std::int64_t current_us_ = 0;
+  std::uint64_t changes_ = 0;
+};
 
 /// Room for a received message's ancillary data (timestamp, drop counter).
 inline constexpr std::size_t kAncillaryBytes = 64;
@@ -141,9 +173,19 @@ class ReceiveBatch {
   }
   /// One non-blocking recvmmsg(2) on `fd` (EINTR retried). False when nothing was fetched:
   /// the queue was empty (os_error untouched) or the call failed (os_error = errno).
-  bool fetch(int fd, int& os_error) noexcept;
+  bool fetch(int fd, int& os_error) noexcept { return fill(fd, false, os_error) == FetchStatus::fetched; }
+  /// One blocking recvmmsg(2) with MSG_WAITFORONE on `fd`, which must be a blocking socket
+  /// (RawSocketSetup::blocking) with its SO_RCVTIMEO set (ReceiveTimeout): it waits until the
+  /// first message arrives or the timeout passes, then takes, without waiting, whatever is
+  /// queued behind the first, up to Capacity. recvmmsg's own timeout argument is not used: the
+  /// kernel checks it only after a message arrived (recvmmsg(2), BUGS). A signal ends the
+  /// wait (`interrupted`; the socket has a timeout, so the call is not restarted even under
+  /// SA_RESTART, signal(7)). No allocation.
+  FetchStatus fetch_waiting(int fd, int& os_error) noexcept { return fill(fd, true, os_error); }
 
  private:
+  FetchStatus fill(int fd, bool wait_for_first, int& os_error) noexcept;
+
   std::array<Message, Capacity> messages_{};
   std::size_t count_ = 0;
   std::size_t next_ = 0;
@@ -151,14 +193,16 @@ class ReceiveBatch {
 };
 
 /// recvmmsg(2) of up to 64 messages into `frames` (each `frame_bytes` long) and `controls`
-/// (each kAncillaryBytes long): returns the count, 0 for an empty queue, -1 on failure with
-/// errno in `os_error`. The template above calls it; no allocation.
-int receive_messages(int fd, std::span<unsigned char* const> frames, std::size_t frame_bytes,
-                     std::span<unsigned char* const> controls, std::span<std::size_t> lengths,
-                     std::span<std::size_t> control_lengths, int& os_error) noexcept;
+/// (each kAncillaryBytes long), their lengths into `lengths` and `control_lengths`, the count
+/// into `count`. `wait_for_first`: blocking with MSG_WAITFORONE (see fetch_waiting), else
+/// MSG_DONTWAIT with EINTR retried. The template above calls it; no allocation.
+FetchStatus receive_messages(int fd, std::span<unsigned char* const> frames, std::size_t frame_bytes,
+                             std::span<unsigned char* const> controls, std::span<std::size_t> lengths,
+                             std::span<std::size_t> control_lengths, bool wait_for_first, std::size_t& count,
+                             int& os_error) noexcept;
 
 template <std::size_t Capacity, std::size_t FrameBytes>
-bool ReceiveBatch<Capacity, FrameBytes>::fetch(int fd, int& os_error) noexcept {
+FetchStatus ReceiveBatch<Capacity, FrameBytes>::fill(int fd, bool wait_for_first, int& os_error) noexcept {
   std::array<unsigned char*, Capacity> frames{};
   std::array<unsigned char*, Capacity> controls{};
   std::array<std::size_t, Capacity> lengths{};
@@ -167,16 +211,19 @@ bool ReceiveBatch<Capacity, FrameBytes>::fetch(int fd, int& os_error) noexcept {
     frames[i] = messages_[i].bytes.data();
     controls[i] = messages_[i].control.data();
   }
-  const int received = receive_messages(fd, frames, FrameBytes, controls, lengths, control_lengths, os_error);
+  std::size_t received = 0;
+  const FetchStatus status =
+      receive_messages(fd, frames, FrameBytes, controls, lengths, control_lengths, wait_for_first, received, os_error);
   count_ = next_ = 0;
-  if (received <= 0) return false;
-  count_ = static_cast<std::size_t>(received);
+  was_short_ = false;
+  if (status != FetchStatus::fetched) return status;
+  count_ = received;
   for (std::size_t i = 0; i < count_; ++i) {
     messages_[i].length = lengths[i];
     messages_[i].control_length = control_lengths[i];
   }
   was_short_ = count_ < Capacity;
-  return true;
+  return status;
 }
 
 }  // namespace hal::can

@@ -66,6 +66,7 @@ Result<SocketCanBus, SocketCanOpenError> SocketCanBus::open(std::string_view int
   setup.filters = filters;
   setup.loopback = options.loopback;
   setup.receive_buffer_bytes = options.receive_buffer_bytes;
+  setup.blocking = true;  // for wait_readable's blocking fetch; every other call passes MSG_DONTWAIT
   auto socket = open_raw_can_socket(interface_name, setup);
   if (!socket) return Failure{std::move(socket).error()};
   return SocketCanBus(std::move(socket->fd), interface_name, filter);
@@ -122,6 +123,12 @@ ReceiveStatus SocketCanBus::receive(CanFrame& frame) noexcept {
       // After the last frame of a short fetch the queue is known to be empty: say so without
       // asking the kernel again; the next call fetches anew.
       if (batch_.take_known_empty()) return ReceiveStatus::empty;
+      if (pending_receive_error_ != 0) {
+        // The error a waiting fetch met (wait_readable reported it as readable, like POLLERR).
+        ++health_.receive_errors;
+        health_.last_os_error = std::exchange(pending_receive_error_, 0);
+        return ReceiveStatus::error;
+      }
       int os_error = 0;
       if (!batch_.fetch(fd_.get(), os_error)) {
         if (os_error == 0) return ReceiveStatus::empty;
@@ -226,8 +233,22 @@ std::size_t SocketCanBus::send_many(std::span<const CanFrame> frames) noexcept {
 }
 
 WaitStatus SocketCanBus::wait_readable(std::int64_t timeout_ns) noexcept {
-  if (batch_.has_more()) return WaitStatus::readable;  // fetched, not handed out yet
-  return wait_until_readable(fd_.get(), timeout_ns, health_.last_os_error);
+  // Fetched, not handed out yet; or an error from the last fetch, which receive() reports.
+  if (batch_.has_more() || pending_receive_error_ != 0) return WaitStatus::readable;
+  // A poll, or a wait without limit: ppoll (a signal must end those too; a blocking receive
+  // without a timeout would be restarted under SA_RESTART).
+  if (timeout_ns <= 0) return wait_until_readable(fd_.get(), timeout_ns, health_.last_os_error);
+  // The wait is the receive: one recvmmsg(2) that blocks up to SO_RCVTIMEO (set only when the
+  // timeout changes) and fills the batch, instead of a ppoll(2) and then a recvmmsg(2).
+  if (!receive_timeout_.set(fd_.get(), timeout_ns, health_.last_os_error)) return WaitStatus::error;
+  int os_error = 0;
+  switch (batch_.fetch_waiting(fd_.get(), os_error)) {
+    case FetchStatus::fetched: fetch_read_ns_ = -1; return WaitStatus::readable;
+    case FetchStatus::empty:
+    case FetchStatus::interrupted: return WaitStatus::timeout;  // a signal ends the wait early, as ppoll's does
+    case FetchStatus::failed: pending_receive_error_ = os_error; return WaitStatus::readable;
+  }
+  return WaitStatus::error;
 }
 
 }  // namespace hal::can

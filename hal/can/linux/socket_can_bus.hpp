@@ -10,9 +10,11 @@
 ///   - SO_RXQ_OVFL: frames the kernel dropped because our receive queue was full are counted;
 ///   - CAN_RAW_LOOPBACK (on by default) so other sockets on this host, such as candump or a bus
 ///     recorder, see what we send; CAN_RAW_RECV_OWN_MSGS off, so we do not read our own frames;
-///   - O_NONBLOCK: send() and receive() never wait.
-/// All allocation happens in open(); send(), receive() and wait_readable() make one system call
-/// each (receive() one per frame or error frame read) and allocate nothing. One thread at a time.
+///   - no O_NONBLOCK on the descriptor, so that wait_readable() can block in the receive itself;
+///     send(), send_many() and receive() pass MSG_DONTWAIT to every call: they never wait.
+/// All allocation happens in open(); send() and send_many() make one system call, receive() one
+/// per batch of up to kReceiveBatch frames (none for frames a wait fetched), wait_readable() one
+/// (two when its timeout changed: SO_RCVTIMEO), and none allocates. One thread at a time.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -62,9 +64,22 @@ class SocketCanBus final : public CanBus {
   /// kReceiveBatch means the queue was empty when it was read: the call after its last frame
   /// reports `empty` without another system call.
   [[nodiscard]] ReceiveStatus receive(CanFrame& frame) noexcept override;
-  /// ppoll(2) for POLLIN (readable at once while a fetched batch is not handed out yet); a
-  /// signal ends the wait early with `timeout`.
+  /// Readable at once while a fetched batch is not handed out yet. Otherwise, for a timeout
+  /// above 0: the wait and the receive in one system call, a blocking recvmmsg(2) with
+  /// MSG_WAITFORONE that fills the receive batch (ReceiveBatch::fetch_waiting) under the
+  /// socket's SO_RCVTIMEO, which is set only when the timeout differs from the last one (a
+  /// lockstep node waits with the same timeout every sample: one system call per wait, where
+  /// ppoll and recvmmsg made two). `readable` then means frames were fetched (error frames or
+  /// filtered frames among them, so receive() may still report `empty`) or the receive met a
+  /// pending socket error, which the next receive() reports. The timeout is rounded up to
+  /// whole microseconds and by the kernel to its tick (10 ms at CONFIG_HZ=100): a wait never
+  /// ends early, but a short one may end up to a tick late. A timeout of 0 (a poll) or below
+  /// (no limit) waits with ppoll(2) for POLLIN (POLLERR counts as readable). A signal ends
+  /// every wait early with `timeout`.
   [[nodiscard]] WaitStatus wait_readable(std::int64_t timeout_ns) noexcept override;
+  /// How many times wait_readable() set SO_RCVTIMEO (a system call each): once for a lockstep
+  /// dig whose waits all have the same timeout.
+  [[nodiscard]] std::uint64_t receive_timeout_changes() const noexcept { return receive_timeout_.changes(); }
   [[nodiscard]] BusHealth health() const noexcept override { return health_; }
 
   /// The socket, for a caller that polls several descriptors; still owned by this object.
@@ -94,6 +109,10 @@ class SocketCanBus final : public CanBus {
   // the frames of one fetch share one clock reading, taken at the first of them: one clock
   // read per batch, not per frame (a clock read is a system call there). -1: not read yet.
   std::int64_t fetch_read_ns_ = -1;
+  /// SO_RCVTIMEO as last set by wait_readable().
+  ReceiveTimeout receive_timeout_;
+  /// errno of a waiting fetch that failed, for the next receive() to report; 0: none.
+  int pending_receive_error_ = 0;
 };
 
 }  // namespace hal::can
